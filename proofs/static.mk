@@ -10,12 +10,11 @@ PG_GCC ?= gcc
 PG_STATIC_PY := $(PY) proofs/static
 # the kernel's own flags (kernel/kernel.mk): what is analysed is what ships
 PG_ANALYSIS_FLAGS = $(PG_WARN) $(PG_FP) $(PG_OPT) -fPIC -Ikernel/include
-# worst-case stack budget of every public entry point [bytes], kernel frames: 8 KiB, a small share
+# worst-case stack budget of every public entry point [bytes], kernel frames: 4 KiB, a small share
 # of a real-time task's stack (16 KiB and up on common RTOS configurations, 8 MiB for a Linux
-# thread). pg_step: 408 B before the pair skipping (e3c30f4), 2728 B with its per-keypoint tables,
-# 4952 B since they hold four doubles and a flag for each of the 128 keypoints; growth beyond the
-# budget fails
-PG_STACK_BUDGET ?= 8192
+# thread). pg_step: 408 B before the pair skipping (e3c30f4), up to 4952 B with per-keypoint
+# tables, 760 B since they are gone (a 128-bit mask remains); growth beyond the budget fails
+PG_STACK_BUDGET ?= 4096
 # coverage: the C tests of tests/c (tests/c/build.mk: one program per test_*.c, the golden folder
 # as argument; other .c files there would be linked into each)
 PG_COV_MAINS ?= $(sort $(wildcard tests/c/test_*.c))

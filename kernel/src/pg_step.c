@@ -82,17 +82,17 @@ static void output_failsafe(PgOutput* out)
 /* sqrt(3) (1 + 1e-6), rounded up: |p| <= PG_SQRT3_UP max |p_i| */
 #define PG_SQRT3_UP 1.7320526
 
-/* Per tick: each keypoint's margin and SSM approach speed v_h; fast[h] = 1 when a measured speed
- * above ssm_human_speed gives it constants of its own (the others share one S_p(v)). */
+/* Per tick: fast bit h = 1 when keypoint h has a measured speed above ssm_human_speed, which
+ * gives it SSM constants of its own (the others share one S_p(v)); every bit is written before
+ * any is read, and the margins and speeds are recomputed where needed (no table indexed by a
+ * count: what a reader sees is always initialised). */
+#define PG_FAST_WORDS ((PG_MAX_KEYPOINTS + 31u) / 32u)
 typedef struct {
-    double margin[PG_MAX_KEYPOINTS];
-    double margin2[PG_MAX_KEYPOINTS];  /* margin^2 */
-    double contact2[PG_MAX_KEYPOINTS]; /* ((margin + 2 PG_MIN_DISTANCE) (1 + 1e-6))^2 */
-    double speed[PG_MAX_KEYPOINTS];
-    uint8_t fast[PG_MAX_KEYPOINTS];
+    uint32_t fast[PG_FAST_WORDS];
+    uint32_t any_fast; /* 1 when some fast bit is set */
     double margin_max; /* largest margin */
     uint32_t n;        /* keypoints prepared (in->n_human, at most PG_MAX_KEYPOINTS): the bound
-                        * of every loop that reads these tables */
+                        * of every loop over keypoints */
 } PgKeypoints;
 
 /* The SSM extreme so far: the robot point whose best pair decided gamma_ssm, and its smallest
@@ -102,6 +102,12 @@ typedef struct {
     double d_common;
     double limit;
 } PgSsmBest;
+
+/* The margin of keypoint h: its radius plus the sensor uncertainty. */
+static double keypoint_margin(const PgConfig* cfg, const PgInput* in, uint32_t h)
+{
+    return in->human_radius[h] + cfg->sensor_uncertainty;
+}
 
 /* The approach speed v_h of keypoint h: the configured bound, or the measured speed if larger. */
 static double human_speed(const PgConfig* cfg, const PgInput* in, uint32_t h)
@@ -113,20 +119,28 @@ static double human_speed(const PgConfig* cfg, const PgInput* in, uint32_t h)
     return v;
 }
 
+/* 1 when keypoint h (< PG_MAX_KEYPOINTS) is fast. */
+static uint32_t keypoint_fast(const PgKeypoints* kp, uint32_t h)
+{
+    return (kp->fast[h >> 5u] >> (h & 31u)) & 1u;
+}
+
 static void keypoints_prepare(const PgConfig* cfg, const PgInput* in, PgKeypoints* kp)
 {
     uint32_t h;
+    uint32_t w;
     kp->margin_max = 0.0;
+    kp->any_fast = 0u;
+    for (w = 0u; w < PG_FAST_WORDS; ++w) {
+        kp->fast[w] = 0u;
+    }
     kp->n = (in->n_human <= PG_MAX_KEYPOINTS) ? in->n_human : PG_MAX_KEYPOINTS;
     for (h = 0u; h < kp->n; ++h) {
-        const double m = in->human_radius[h] + cfg->sensor_uncertainty;
-        kp->margin_max = pg_max(kp->margin_max, m);
-        const double c = (m + (2.0 * PG_MIN_DISTANCE)) * (1.0 + PG_SLACK);
-        kp->margin[h] = m;
-        kp->margin2[h] = m * m;
-        kp->contact2[h] = c * c;
-        kp->speed[h] = human_speed(cfg, in, h);
-        kp->fast[h] = (kp->speed[h] > cfg->ssm_human_speed) ? 1u : 0u;
+        kp->margin_max = pg_max(kp->margin_max, keypoint_margin(cfg, in, h));
+        if (human_speed(cfg, in, h) > cfg->ssm_human_speed) {
+            kp->fast[h >> 5u] |= (1u << (h & 31u));
+            kp->any_fast = 1u;
+        }
     }
 }
 
@@ -150,9 +164,11 @@ static int maybe_closer(double n2, double margin, double t)
  * L = (n2 - m^2) / 2 since m |p| <= (n2 + m^2) / 2, which one comparison checks for both
  * directions (the branch rarely mispredicts), and, tighter far from the keypoint,
  * L = n2 (1 - 1e-6) - m N with N = sqrt(3) (1 + 1e-6) max |p_i| >= |p|. */
-static int orb_may_exceed(const double p[3], double n2, double dot, double margin2,
-                          double contact2, double margin, double best)
+static int orb_may_exceed(const double p[3], double n2, double dot, double margin, double best)
 {
+    const double margin2 = margin * margin;
+    const double c = (margin + (2.0 * PG_MIN_DISTANCE)) * (1.0 + PG_SLACK);
+    const double contact2 = c * c;
     int may = 1;
     int trusted = 0;
     if ((!(best > 0.0)) || (best >= PG_TINY)) {
@@ -225,24 +241,24 @@ static int pair_detail(const PgConfig* cfg, const PgInput* in, const PgKeypoints
                         uint32_t h, const double p[3], double n2, PgPointScan* ps, PgExtremes* ex)
 {
     const double* xh = in->human_pos[h];
-    const double m = kp->margin[h];
+    const double m = keypoint_margin(cfg, in, h);
+    const uint32_t fast = keypoint_fast(kp, h);
     int ssm_exact = 0;
     int changed = 0;
     double reach = ex->min_distance;
-    if ((ps->speed > 0.0) && (kp->fast[h] == 1u)) {
+    if ((ps->speed > 0.0) && (fast == 1u)) {
         ssm_exact = 1;
     }
     /* the distance is needed where it may set the minimum, enter the zone or the SSM */
     if (ex->pair_rsz.robot < 0) {
         reach = pg_max(reach, cfg->rsz_radius);
     }
-    if ((ps->speed > 0.0) && (kp->fast[h] == 0u)) {
+    if ((ps->speed > 0.0) && (fast == 0u)) {
         reach = pg_max(reach, ps->d_common);
     }
     if ((ssm_exact != 0) || (maybe_closer(n2, m, pg_max(reach, ps->orb_reach)) != 0)) {
         /* impulse orb: the blends are monotone, keep the largest ratio, blend once later */
-        if (orb_may_exceed(p, n2, pg_dot3(ps->v, p), kp->margin2[h], kp->contact2[h], m,
-                           ex->orb_ratio) != 0) {
+        if (orb_may_exceed(p, n2, pg_dot3(ps->v, p), m, ex->orb_ratio) != 0) {
             const double u = pg_orb_ratio(ps->x, ps->v, xh, m);
             if (u > ex->orb_ratio) {
                 ex->orb_ratio = u;
@@ -265,7 +281,7 @@ static int pair_detail(const PgConfig* cfg, const PgInput* in, const PgKeypoints
         }
         /* speed and separation: the smallest speed limit decides (scan_point) */
         if (ssm_exact != 0) {
-            ps->limit_fast = pg_min(ps->limit_fast, pg_ssm_speed_limit(cfg, d, kp->speed[h]));
+            ps->limit_fast = pg_min(ps->limit_fast, pg_ssm_speed_limit(cfg, d, human_speed(cfg, in, h)));
             ps->seen = 1;
         } else if ((ps->speed > 0.0) && (d < ps->d_common)) {
             ps->d_common = d;
@@ -285,7 +301,7 @@ static void scan_point(const PgConfig* cfg, const PgInput* in, const PgKeypoints
                        PgExtremes* ex, PgSsmBest* sb)
 {
     PgPointScan ps;
-    uint8_t own = 0u;
+    uint32_t own = 0u;
     uint32_t h;
     ps.r = r;
     ps.x = in->robot_pos[r];
@@ -300,7 +316,7 @@ static void scan_point(const PgConfig* cfg, const PgInput* in, const PgKeypoints
     ps.orb_reach = 1.0e9;
     ps.orb_for = 0.0;
     ps.seen = 0;
-    if (ps.speed > 0.0) {
+    if ((ps.speed > 0.0) && (kp->any_fast != 0u)) {
         own = 1u;
     }
     point_reach(cfg, ex, kp->margin_max, &ps);
@@ -308,7 +324,7 @@ static void scan_point(const PgConfig* cfg, const PgInput* in, const PgKeypoints
         const double* xh = in->human_pos[h];
         const double p[3] = {xh[0] - ps.x[0], xh[1] - ps.x[1], xh[2] - ps.x[2]};
         const double n2 = pg_dot3(p, p);
-        if ((!(n2 > ps.far2)) || ((own & kp->fast[h]) != 0u)) {
+        if ((!(n2 > ps.far2)) || ((own != 0u) && (keypoint_fast(kp, h) != 0u))) {
             if (pair_detail(cfg, in, kp, h, p, n2, &ps, ex) != 0) {
                 point_reach(cfg, ex, kp->margin_max, &ps);
             }
@@ -352,9 +368,9 @@ static void ssm_pair(const PgConfig* cfg, const PgInput* in, const PgKeypoints* 
     uint32_t h;
     for (h = 0u; (h < kp->n) && (ex->pair_ssm.robot < 0); ++h) {
         const double n2 = pg_dist2(x, in->human_pos[h]);
-        const double m = kp->margin[h];
-        if ((kp->fast[h] == 1u) || (maybe_closer(n2, m, reach) != 0)) {
-            const double limit = pg_ssm_speed_limit(cfg, sqrt(n2) - m, kp->speed[h]);
+        const double m = keypoint_margin(cfg, in, h);
+        if ((keypoint_fast(kp, h) == 1u) || (maybe_closer(n2, m, reach) != 0)) {
+            const double limit = pg_ssm_speed_limit(cfg, sqrt(n2) - m, human_speed(cfg, in, h));
             const double g = pg_clamp(1.0 - (limit / speed), 0.0, 1.0);
             if (g >= ex->gamma_ssm) {
                 ex->pair_ssm = pair_make(r, h);
@@ -390,6 +406,7 @@ static void scan_window(const PgConfig* cfg, const PgInput* in, const PgKeypoint
     }
     for (h = 0u; h < kp->n; ++h) {
         const double* xh = in->human_pos[h];
+        const double m = keypoint_margin(cfg, in, h);
         int skip = 0;
         if (ex->psi > (alpha_sum * 1.0e-9)) {
             double g2 = 0.0;
@@ -403,13 +420,13 @@ static void scan_window(const PgConfig* cfg, const PgInput* in, const PgKeypoint
                 const double gap = pg_max(pg_max(lo[j] - xh[j], xh[j] - hi[j]), 0.0);
                 g2 += gap * gap;
             }
-            reach = quota + kp->margin[h];
+            reach = quota + m;
             if ((reach >= PG_TINY) && ((g2 * (1.0 - (3.0 * PG_SLACK))) >= (reach * reach))) {
                 skip = 1;
             }
         }
         if (skip == 0) {
-            const double psi = pg_window_psi(in->window[r], n_samples, xh, kp->margin[h], cfg->alpha);
+            const double psi = pg_window_psi(in->window[r], n_samples, xh, m, cfg->alpha);
             if (psi > ex->psi) {
                 ex->psi = psi;
                 ex->pair_pw = pair_make(r, h);
@@ -512,13 +529,14 @@ PgStatus pg_step(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     sb.robot = -1;
     sb.d_common = 1.0e9;
     sb.limit = 0.0;
-    for (r = 0u; r < in->n_robot; ++r) {
+    /* the counts were checked (pg_input_check); the second bounds state it locally */
+    for (r = 0u; (r < in->n_robot) && (r < PG_MAX_ROBOT_POINTS); ++r) {
         scan_point(cfg, in, &kp, r, &ex, &sb);
     }
     if (sb.robot >= 0) {
         ssm_pair(cfg, in, &kp, &sb, &ex);
     }
-    for (r = 0u; r < in->n_window_points; ++r) {
+    for (r = 0u; (r < in->n_window_points) && (r < PG_MAX_ROBOT_POINTS); ++r) {
         scan_window(cfg, in, &kp, r, alpha_sum, &ex);
     }
     evaluate(cfg, &ex, out);
