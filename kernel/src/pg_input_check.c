@@ -111,6 +111,49 @@ static void check_human(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     }
 }
 
+/* 1 when no component of x exceeds limit in magnitude (0 for NaN): pg_is_bad3 == 0, decided
+ * with |x_i| <= limit, the same truth value for every double including NaN, +-0 and +-Inf. */
+static uint32_t vec_good(const double x[3], double limit)
+{
+    uint32_t good = 0u;
+    if ((fabs(x[0]) <= limit) && (fabs(x[1]) <= limit) && (fabs(x[2]) <= limit)) {
+        good = 1u;
+    }
+    return good;
+}
+
+/* 1 when every measurement passes every check of check_robot and check_human (counts already
+ * checked): the common case is decided in one pass, and only an input with a fault runs the
+ * checks that name it. */
+static int all_good(const PgConfig* cfg, const PgInput* in)
+{
+    uint32_t good = 1u;
+    uint32_t r;
+    uint32_t h;
+    uint32_t i;
+    for (r = 0u; (r < in->n_robot) && (r < PG_MAX_ROBOT_POINTS); ++r) {
+        good &= vec_good(in->robot_pos[r], PG_LIMIT_POSITION) & vec_good(in->robot_vel[r], PG_LIMIT_SPEED);
+    }
+    for (r = 0u; (r < in->n_window_points) && (r < PG_MAX_ROBOT_POINTS); ++r) {
+        for (i = 0u; (i <= cfg->window_n) && (i < PG_MAX_SAMPLES); ++i) {
+            good &= vec_good(in->window[r][i], PG_LIMIT_POSITION);
+        }
+    }
+    for (h = 0u; (h < in->n_human) && (h < PG_MAX_KEYPOINTS); ++h) {
+        const double radius = in->human_radius[h];
+        const double age = in->human_age[h];
+        const uint8_t has_vel = in->human_has_vel[h];
+        good &= vec_good(in->human_pos[h], PG_LIMIT_POSITION);
+        good &= ((radius >= 0.0) && (radius <= PG_LIMIT_RADIUS)) ? 1u : 0u;
+        good &= ((age >= 0.0) && (age <= PG_LIMIT_AGE) && (age <= cfg->max_age)) ? 1u : 0u;
+        good &= (has_vel <= 1u) ? 1u : 0u;
+        if (has_vel == 1u) {
+            good &= vec_good(in->human_vel[h], PG_LIMIT_SPEED);
+        }
+    }
+    return (good == 1u) ? 1 : 0;
+}
+
 void pg_input_check(const PgConfig* cfg, const PgInput* in, PgOutput* out)
 {
     /* counts bound every loop below, so they come first and stop the check */
@@ -118,6 +161,8 @@ void pg_input_check(const PgConfig* cfg, const PgInput* in, PgOutput* out)
         pg_fault_record(out, PG_FAULT_COUNT, -1, PG_ERR_COUNT);
         return;
     }
-    check_robot(cfg, in, out);
-    check_human(cfg, in, out);
+    if (all_good(cfg, in) == 0) {
+        check_robot(cfg, in, out);
+        check_human(cfg, in, out);
+    }
 }

@@ -102,6 +102,16 @@ PgStatus pg_status_worse(PgStatus a, PgStatus b);
  * first fault. */
 void pg_fault_record(PgOutput* out, uint32_t field, int32_t index, PgStatus status);
 
+/* pg_phase_advance for a configuration and state already checked (pg_step): the next state. */
+/*@ requires valid: \valid_read(cfg) && \valid_read(state);
+    requires checked: pg_phase_cfg_ok(cfg) && pg_phase_ok(cfg, state);
+    assigns errno;
+    ensures phi: pg_unit(\result.phi);
+    ensures omega: pg_in(\result.omega, (double)0.0, cfg->omega);
+    ensures rate: \is_finite(\result.omega_rate);
+ */
+PgPhase pg_phase_advance_valid(const PgConfig* cfg, const PgPhase* state, double omega_target);
+
 /* Checks counts and every measurement of *in against cfg (valid); records faults in *out. */
 void pg_input_check(const PgConfig* cfg, const PgInput* in, PgOutput* out);
 

@@ -51,43 +51,30 @@ static double approach_rate(double error, double acc_max, double jerk_max, doubl
     /* j dt^2 can underflow to 0 for a tiny (valid) jerk bound: then the rate can hardly change
      * and the bound is the answer; otherwise the formula above */
     if (scale > 0.0) {
-        /* q is capped at 1e300 so that 1 + 8q stays finite: with |e| <= 1e3 the cap only acts
-         * for j dt^2 < 1e-297, where |e| / (j dt^2) used to overflow to +Inf and the formula
-         * below gave NaN (Inf / Inf); the cap changes no other result */
-        const double q = pg_min(fabs(error) / scale, 1.0e300);
-        const double k = pg_max(ceil(0.5 * (sqrt(1.0 + (8.0 * q)) - 1.0)), 1.0);
-        magnitude = pg_min(acc_max, step * ((q / k) + (0.5 * (k - 1.0))));
+        if ((error < 0.0) || (error > 0.0)) {
+            /* q is capped at 1e300 so that 1 + 8q stays finite: with |e| <= 1e3 the cap only
+             * acts for j dt^2 < 1e-297, where |e| / (j dt^2) used to overflow to +Inf and the
+             * formula below gave NaN (Inf / Inf); the cap changes no other result */
+            const double q = pg_min(fabs(error) / scale, 1.0e300);
+            const double k = pg_max(ceil(0.5 * (sqrt(1.0 + (8.0 * q)) - 1.0)), 1.0);
+            magnitude = pg_min(acc_max, step * ((q / k) + (0.5 * (k - 1.0))));
+        } else {
+            /* on target the formula gives 0 (q = 0, k = 1): its square root is skipped */
+            magnitude = 0.0;
+        }
     }
     return (error >= 0.0) ? magnitude : -magnitude;
 }
 
-PgStatus pg_phase_advance(const PgConfig* cfg, const PgPhase* state, double omega_target,
-                          PgPhase* next)
+PgPhase pg_phase_advance_valid(const PgConfig* cfg, const PgPhase* state, double omega_target)
 {
-    PgStatus st = PG_OK;
+    PgPhase next;
     double target;
     double error;
     double rate;
     double omega;
     double phi;
     double jerk_step;
-    if (next == NULL) {
-        return PG_ERR_NULL;
-    }
-    *next = pg_phase_make(0.0, 0.0);
-    if ((cfg == NULL) || (state == NULL)) {
-        return PG_ERR_NULL;
-    }
-    /* the limiter divides by dt and jerk_max: its parameters first (pg_step has validated them) */
-    st = pg_check_phase_config(cfg);
-    if (st == PG_OK) {
-        st = pg_phase_check(cfg, state);
-    }
-    if (st != PG_OK) {
-        /* bad parameter or state: at rest where it was, if that is a phase at all */
-        *next = pg_phase_make(state->phi, 0.0);
-        return st;
-    }
     /* a bad target brakes */
     target = (pg_is_finite(omega_target) != 0) ? pg_clamp(omega_target, 0.0, cfg->omega) : 0.0;
     error = target - state->omega;
@@ -110,8 +97,33 @@ PgStatus pg_phase_advance(const PgConfig* cfg, const PgPhase* state, double omeg
     } else {
         phi = pg_min(phi, 1.0);
     }
-    next->phi = pg_clamp(phi, 0.0, 1.0);
-    next->omega = omega;
-    next->omega_rate = rate;
+    next.phi = pg_clamp(phi, 0.0, 1.0);
+    next.omega = omega;
+    next.omega_rate = rate;
+    return next;
+}
+
+PgStatus pg_phase_advance(const PgConfig* cfg, const PgPhase* state, double omega_target,
+                          PgPhase* next)
+{
+    PgStatus st = PG_OK;
+    if (next == NULL) {
+        return PG_ERR_NULL;
+    }
+    *next = pg_phase_make(0.0, 0.0);
+    if ((cfg == NULL) || (state == NULL)) {
+        return PG_ERR_NULL;
+    }
+    /* the limiter divides by dt and jerk_max: its parameters first */
+    st = pg_check_phase_config(cfg);
+    if (st == PG_OK) {
+        st = pg_phase_check(cfg, state);
+    }
+    if (st != PG_OK) {
+        /* bad parameter or state: at rest where it was, if that is a phase at all */
+        *next = pg_phase_make(state->phi, 0.0);
+        return st;
+    }
+    *next = pg_phase_advance_valid(cfg, state, omega_target);
     return PG_OK;
 }

@@ -505,7 +505,7 @@ PgStatus pg_step(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     /* measurements: a fault brakes through the limiter with gamma = 1 */
     pg_input_check(cfg, in, out);
     if (out->status != PG_OK) {
-        (void)pg_phase_advance(cfg, &in->phase, 0.0, &out->phase);
+        out->phase = pg_phase_advance_valid(cfg, &in->phase, 0.0);
         out->omega_star = out->phase.omega;
         return out->status;
     }
@@ -542,7 +542,7 @@ PgStatus pg_step(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     evaluate(cfg, &ex, out);
     /* phase progress with the limited rate */
     out->omega_target = (1.0 - out->gamma) * cfg->omega;
-    st = pg_phase_advance(cfg, &in->phase, out->omega_target, &out->phase);
+    out->phase = pg_phase_advance_valid(cfg, &in->phase, out->omega_target);
     out->omega_star = out->phase.omega;
-    return st;
+    return PG_OK;
 }
