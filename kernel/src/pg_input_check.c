@@ -15,6 +15,12 @@ void pg_fault_record(PgOutput* out, uint32_t field, int32_t index, PgStatus stat
     }
 }
 
+/* 1 when a keypoint of this (in-range) age is stale: older than max_age. */
+static int keypoint_stale(const PgConfig* cfg, double age)
+{
+    return (age > cfg->max_age) ? 1 : 0;
+}
+
 /* Records a fault for element `index` of `field` when st is not PG_OK. */
 static void record_if(PgOutput* out, uint32_t field, uint32_t index, PgStatus st)
 {
@@ -96,7 +102,7 @@ static void check_human(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     for (h = 0u; h < in->n_human; ++h) {
         const PgStatus st = check_scalar(in->human_age[h], 0.0, PG_LIMIT_AGE);
         record_if(out, PG_FAULT_HUMAN_AGE, h, st);
-        if ((st == PG_OK) && (in->human_age[h] > cfg->max_age)) {
+        if ((st == PG_OK) && (keypoint_stale(cfg, in->human_age[h]) != 0)) {
             pg_fault_record(out, PG_FAULT_STALE, (int32_t)h, PG_ERR_STALE);
         }
     }
@@ -145,7 +151,7 @@ static int all_good(const PgConfig* cfg, const PgInput* in)
         const uint8_t has_vel = in->human_has_vel[h];
         good &= vec_good(in->human_pos[h], PG_LIMIT_POSITION);
         good &= ((radius >= 0.0) && (radius <= PG_LIMIT_RADIUS)) ? 1u : 0u;
-        good &= ((age >= 0.0) && (age <= PG_LIMIT_AGE) && (age <= cfg->max_age)) ? 1u : 0u;
+        good &= ((age >= 0.0) && (age <= PG_LIMIT_AGE) && (keypoint_stale(cfg, age) == 0)) ? 1u : 0u;
         good &= (has_vel <= 1u) ? 1u : 0u;
         if (has_vel == 1u) {
             good &= vec_good(in->human_vel[h], PG_LIMIT_SPEED);
