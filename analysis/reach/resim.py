@@ -55,25 +55,33 @@ class Trajectory:
         }
 
 
-def _xd(sc: Scenario, phi: float) -> np.ndarray:
-    x, y = sc.path.pos(phi)
-    return np.array([float(x), float(y)])
+def _path_fns(sc: Scenario) -> tuple[Any, Any]:
+    """x_d(phi) and x_d'(phi) of the scenario's path as plain-float functions (per-tick cost)."""
+    path = sc.path
+    if path.kind == "straight":
+        length = float(path.length)
+        return (lambda phi: (length * phi, 0.0)), (lambda phi: (length, 0.0))
+    amp, w = float(path.amplitude), 2.0 * math.pi
+    return (lambda phi: (amp * math.cos(w * phi) - amp, 0.0)), \
+        (lambda phi: (-w * amp * math.sin(w * phi), 0.0))
 
 
-def _vd(sc: Scenario, phi: float) -> np.ndarray:
-    x, y = sc.path.dpos(phi)
-    return np.array([float(x), float(y)])
-
-
-def _clip_norm(v: np.ndarray, limit: float) -> np.ndarray:
-    n = float(np.hypot(v[0], v[1]))
-    return v if n <= limit else v * (limit / n)
+def _clip2(x: float, y: float, limit: float) -> tuple[float, float]:
+    n = math.hypot(x, y)
+    return (x, y) if n <= limit else (x * (limit / n), y * (limit / n))
 
 
 def simulate(cfg: Any, sc: Scenario, model: SystemModel, motion: Motion,
              err: tuple[float, float] = (0.0, 0.0), horizon: float | None = None,
-             record: bool = False, kernel: Any = None) -> Trajectory:
-    """Runs the closed loop for ``horizon`` seconds through the kernel (phaseguard.Kernel)."""
+             record: bool = False, kernel: Any = None, stop_at_contact: bool = False,
+             settle_after: float | None = None) -> Trajectory:
+    """Runs the closed loop for ``horizon`` seconds through the kernel (phaseguard.Kernel).
+
+    Early exits that leave every metric unchanged: ``stop_at_contact`` ends the run at the
+    first contact (the contact objective reads only the speed there); ``settle_after`` (the
+    time from which the human is at rest) ends it once, after that time, the kernel holds
+    gamma = 1 with Omega_star = 0 and the robot is at rest: nothing changes any more (the
+    kernel sees the same inputs each tick), so the last state stands for the horizon's end."""
     import phaseguard as pg
 
     dt = float(cfg.dt)
@@ -84,42 +92,54 @@ def simulate(cfg: Any, sc: Scenario, model: SystemModel, motion: Motion,
     k = pg.Kernel(cfg) if kernel is None else kernel
     k.config = cfg
     k.n_robot, k.n_window_points, k.n_human = 1, 1, 1
-    k.robot_pos[0, 2] = k.robot_vel[0, 2] = 0.0
-    k.window[0, : n + 1, 2] = 0.0
-    k.human_pos[0, 2] = 0.0
-    k.human_radius[0] = model.human_radius
-    k.human_has_vel[0] = 0
+    cin, cout = k.cdata_in, k.cdata_out
+    rp, rv, hp, win = cin.robot_pos[0], cin.robot_vel[0], cin.human_pos[0], cin.window[0]
+    rp[2] = rv[2] = hp[2] = 0.0
+    for j in range(n + 1):
+        win[j][2] = 0.0
+    cin.human_radius[0] = model.human_radius
+    cin.human_has_vel[0] = 0
     k.phase = (sc.phi0, omega, 0.0)
+    cdata_cfg = cfg.cdata
+    pg_step = pg.lib.pg_step
+    xd, vd = _path_fns(sc)
     lag = max(model.robot_lag, 0.0)
     c = dt / (lag + dt)
+    jmax, amax, vmax = model.robot_jerk_max, model.robot_acc_max, model.robot_speed_max
+    rate, lat, rho = model.sensing_rate, model.sensing_latency, model.human_radius
     # steady motion at t = 0: the robot trails the reference by the lag
-    xr = _xd(sc, sc.phi0 - omega * lag)
-    vr = _vd(sc, sc.phi0) * omega
-    ar = (_xd(sc, sc.phi0 + omega * dt) - 2 * _xd(sc, sc.phi0) + _xd(sc, sc.phi0 - omega * dt)) \
-        / dt ** 2
+    xr, yr = xd(sc.phi0 - omega * lag)
+    vx, vy = vd(sc.phi0)
+    vx, vy = vx * omega, vy * omega
+    p1, p0, pm = xd(sc.phi0 + omega * dt), xd(sc.phi0), xd(sc.phi0 - omega * dt)
+    ax, ay = (p1[0] - 2 * p0[0] + pm[0]) / dt ** 2, (p1[1] - 2 * p0[1] + pm[1]) / dt ** 2
     knots = motion.knots()
-    out = {key: np.zeros(K) for key in ("t", "phi", "omega", "gamma", "d", "speed")}
-    XR, XH = np.zeros((K, 2)), np.zeros((K, 2))
+    T, PHI, OM, GA, D, SP = ([0.0] * K for _ in range(6))
+    XR, XH = [(0.0, 0.0)] * K, [(0.0, 0.0)] * K
     rec_keys = ("gamma_io", "gamma_pw", "gamma_ssm", "gamma_fused", "orb_ratio", "psi")
     ins: dict[str, list] = {"robot_pos": [], "robot_vel": [], "window": [], "human_pos": []}
     outs: dict[str, list] = {key: [] for key in rec_keys + ("gamma",)}
     saturated = False
     phi = sc.phi0
+    ok = int(pg.Status.PG_OK)
+    kk = K
     for i in range(K):
         t = i * dt
-        tc = frame_time(t, model.sensing_rate, model.sensing_latency)
+        tc = frame_time(t, rate, lat)
         hx, hy = motion.at(tc, knots)
-        k.human_pos[0, 0] = float(hx) + err[0]
-        k.human_pos[0, 1] = float(hy) + err[1]
-        k.human_age[0] = t - tc
-        k.robot_pos[0, :2] = xr
-        k.robot_vel[0, :2] = _vd(sc, phi) * omega
+        hp[0] = float(hx) + err[0]
+        hp[1] = float(hy) + err[1]
+        cin.human_age[0] = t - tc
+        rp[0], rp[1] = xr, yr
+        ux, uy = vd(phi)
+        rv[0], rv[1] = ux * omega, uy * omega
         for j in range(n + 1):
-            k.window[0, j, :2] = _xd(sc, phi + j * delta)
-        st = k.step()
-        if st != pg.Status.PG_OK:
-            raise RuntimeError(f"kernel fault {st.name} at t = {t}")
-        g = k.gamma
+            wx, wy = xd(phi + j * delta)
+            win[j][0], win[j][1] = wx, wy
+        st = pg_step(cdata_cfg, cin, cout)
+        if st != ok:
+            raise RuntimeError(f"kernel fault {pg.Status(st).name} at t = {t}")
+        g = cout.gamma
         if record:
             ins["robot_pos"].append(k.robot_pos[0].copy())
             ins["robot_vel"].append(k.robot_vel[0].copy())
@@ -129,26 +149,36 @@ def simulate(cfg: Any, sc: Scenario, model: SystemModel, motion: Motion,
             for key in rec_keys:
                 outs[key].append(getattr(o, key))
             outs["gamma"].append(g)
-        k.advance()
-        phi_new = k.phi
+        cin.phase = cout.phase
+        phi_new = cout.phase.phi
         tx, ty = motion.at(t, knots)
-        XR[i], XH[i] = xr, (float(tx), float(ty))
-        out["t"][i], out["phi"][i], out["omega"][i], out["gamma"][i] = t, phi_new, k.omega_star, g
-        out["d"][i] = math.hypot(xr[0] - XH[i, 0], xr[1] - XH[i, 1]) - model.human_radius
-        out["speed"][i] = math.hypot(vr[0], vr[1])
+        tx, ty = float(tx), float(ty)
+        XR[i], XH[i] = (xr, yr), (tx, ty)
+        T[i], PHI[i], OM[i], GA[i] = t, phi_new, cout.omega_star, g
+        d = math.hypot(xr - tx, yr - ty) - rho
+        sp = math.hypot(vx, vy)
+        D[i], SP[i] = d, sp
+        if stop_at_contact and d <= 0.0:
+            kk = i + 1
+            break
+        if settle_after is not None and t >= settle_after and g >= 1.0 and \
+                cout.omega_star <= 0.0 and cout.phase.omega_rate == 0.0 and sp < 1e-9:
+            kk = i + 1
+            break
         # robot: first-order lag toward the new reference, then jerk/acc/speed limits
-        target = xr + c * (_xd(sc, phi_new) - xr)
-        v_new = (target - xr) / dt
-        a_new = (v_new - vr) / dt
-        j_new = _clip_norm((a_new - ar) / dt, model.robot_jerk_max)
-        a_lim = _clip_norm(ar + j_new * dt, model.robot_acc_max)
-        v_lim = _clip_norm(vr + a_lim * dt, model.robot_speed_max)
-        saturated |= bool(np.max(np.abs(v_lim - v_new)) > 1e-9)
-        ar, vr = (v_lim - vr) / dt, v_lim
-        xr = xr + vr * dt
+        rx, ry = xd(phi_new)
+        nvx, nvy = c * (rx - xr) / dt, c * (ry - yr) / dt
+        jx, jy = _clip2(((nvx - vx) / dt - ax) / dt, ((nvy - vy) / dt - ay) / dt, jmax)
+        lax, lay = _clip2(ax + jx * dt, ay + jy * dt, amax)
+        lvx, lvy = _clip2(vx + lax * dt, vy + lay * dt, vmax)
+        saturated |= max(abs(lvx - nvx), abs(lvy - nvy)) > 1e-9
+        ax, ay = (lvx - vx) / dt, (lvy - vy) / dt
+        vx, vy = lvx, lvy
+        xr, yr = xr + vx * dt, yr + vy * dt
         phi = phi_new
-    traj = Trajectory(out["t"], out["phi"], out["omega"], out["gamma"], XR, XH, out["d"],
-                      out["speed"], saturated)
+    traj = Trajectory(np.array(T[:kk]), np.array(PHI[:kk]), np.array(OM[:kk]),
+                      np.array(GA[:kk]), np.array(XR[:kk]), np.array(XH[:kk]), np.array(D[:kk]),
+                      np.array(SP[:kk]), saturated)
     if record:
         traj.inputs = {key: np.array(v) for key, v in ins.items()}
         traj.outputs = {key: np.array(v) for key, v in outs.items()}
