@@ -128,6 +128,8 @@ SCENARIOS: dict[str, Scenario] = {
                            ((0.0, 1.9), (0.06, 1.2)),
                            guesses=((0.8, 0.12), (1.0, 0.3), (0.6, 0.5))),
     # the paper's cyclic path x_d = 0.35 cos(2 pi phi) - 0.35, hand near the far end (Fig. 9)
-    "cosine": Scenario("cosine", Path2("cosine"), 0.25, ((-1.3, 0.3), (-0.3, 0.3)),
+    # (the box reaches 1 m beside the path so that the human can come from any side, and far
+    # enough along it for the window of Table IV's II-C, which reaches 1.2 m)
+    "cosine": Scenario("cosine", Path2("cosine"), 0.25, ((-2.0, 1.0), (-1.0, 1.0)),
                        guesses=((-0.75, 0.0), (-0.6, 0.05), (-1.0, -0.02)), wrap=True),
 }

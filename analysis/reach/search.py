@@ -11,9 +11,14 @@ Objectives (the human keypoint is a ball of radius ``model.human_radius``; d = s
 - ``contact``: the human moves for the whole horizon and touches the robot at T (d(T) <= 0);
   maximise the robot's reference speed there (the kernel's value: speed at the first contact).
 
-The robot starts in steady motion with the human outside every zone (d(0) >= d_start). The
-optimiser runs the surrogate of analysis/reach/surrogate.py on a coarser grid (``dt_opt``); the
-reported values are the kernel's (analysis/reach/resim.py), taken as the best over the starts.
+The robot starts in steady motion with the human outside every zone (d(0) >= d_start). Each
+problem runs in three stages: the structured falsifier grid of analysis/reach/falsify.py through
+the kernel; ipopt seeded by its best candidates (distinct approach angles first; reach-full adds
+random starts); the re-simulation of every ipopt point. The optimiser runs the surrogate of
+analysis/reach/surrogate.py on a coarser grid (``dt_opt``); the reported value is the kernel's
+(analysis/reach/resim.py), the worst over everything evaluated, with its source: the falsifier,
+a converged ipopt point (a local optimum of the surrogate) or a non-converged one (only a
+falsification witness). Every value is found by search: a lower bound on the worst case.
 """
 
 from __future__ import annotations
@@ -27,12 +32,13 @@ import casadi as ca
 import numpy as np
 
 from analysis.reach import cases as cs
-from analysis.reach import resim
+from analysis.reach import falsify, resim
 from analysis.reach.human import Motion, frame_time
 from analysis.reach.model import SystemModel
 from analysis.reach.surrogate import interval_function, tick_function
 
 OBJECTIVES = ("static", "moving", "contact")
+CONVERGED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 
 
 @dataclass(frozen=True)
@@ -43,13 +49,20 @@ class Settings:
     horizon_static: float = 8.0
     horizon_moving: float = 2.4
     horizon_contact: float = 1.6
-    starts: int = 2            # starts per problem (scenario guesses first, then random)
-    max_iter: int = 80
-    max_cpu: float = 20.0      # [s] per ipopt run
+    starts: int = 2            # ipopt runs seeded by the falsifier's best (distinct angles)
+    random_starts: int = 0     # further ipopt runs from random guesses (seeded)
+    full_grid: bool = False    # the falsifier's finer grid (reach-full)
+    max_iter: int = 100
+    max_cpu: float = 5.0       # [s] per ipopt run
 
     def horizon(self, objective: str) -> float:
         return {"static": self.horizon_static, "moving": self.horizon_moving,
                 "contact": self.horizon_contact}[objective]
+
+
+# the default run's settings (`make reach`): the optimiser on a 10 ms grid, one ipopt run seeded by
+# the falsifier's best candidate; reach-full refines the grid and adds seeds (analysis/reach/run.py)
+DEFAULT = Settings(dt_opt=0.01, nodes=20, starts=1, horizon_static=5.0)
 
 
 def d_start(cfg: Any, sc: cs.Scenario, model: SystemModel) -> float:
@@ -190,6 +203,7 @@ class Problem:
         self.lbg, self.ubg = np.concatenate([np.ravel(x) for x in lbg]), \
             np.concatenate([np.ravel(x) for x in ubg])
         nlp = {"x": W, "f": f, "g": ca.vertcat(*g)}
+        self.nlp = nlp
         opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
                 "ipopt.max_iter": self.settings.max_iter,
                 "ipopt.max_cpu_time": self.settings.max_cpu, "ipopt.tol": 1e-7,
@@ -216,18 +230,24 @@ class Problem:
         away = x0a - xr0
         err = mdl.sensing_error * 0.99 * away / max(np.linalg.norm(away), 1e-9)
         acc = self.plan(x0a, rng) if self.nh else np.zeros((0, 2))
-        # contact: re-aim twice at where the (braking) robot actually is at T
-        S: list[np.ndarray] = []
-        for it in range(3 if self.objective == "contact" else 1):
-            if it:
-                acc = self.plan(x0a, rng, goal=S[-1][3:5])
-            w = np.concatenate([x0a, err, acc.ravel(), np.zeros(5 * self.N)])
-            Hm = np.array(self.hfun(w)[0])
-            s = self.s0.copy()
-            S = []
-            for k in range(self.N):
-                s = np.array(self.F1(s, Hm[:, k * self.M:(k + 1) * self.M])).ravel()
-                S.append(s)
+        w = self.pack(x0a, err, acc)
+        if self.objective == "contact":
+            # contact: re-aim twice at where the (braking) robot actually is at T
+            for _ in range(2):
+                w = self.pack(x0a, err, self.plan(x0a, rng, goal=w[-5:][3:5]))
+        return w
+
+    def pack(self, x0: np.ndarray, err: np.ndarray, acc: np.ndarray) -> np.ndarray:
+        """The decision vector of a human motion, with the node states simulated forward through
+        the surrogate (a consistent multiple-shooting start; needs build())."""
+        w = np.concatenate([np.asarray(x0, float), np.asarray(err, float),
+                            np.asarray(acc, float).ravel(), np.zeros(5 * self.N)])
+        Hm = np.array(self.hfun(w)[0])
+        s = self.s0.copy()
+        S = []
+        for k in range(self.N):
+            s = np.array(self.F1(s, Hm[:, k * self.M:(k + 1) * self.M])).ravel()
+            S.append(s)
         w[4 + 2 * self.nh:] = np.concatenate(S)
         return w
 
@@ -263,19 +283,12 @@ class Problem:
             acc[self.nh - n_acc:] = -a_eff * u
         return acc
 
-    def starts(self, seed: int) -> list[np.ndarray]:
+    def random_starts(self, seed: int) -> list[np.ndarray]:
+        """Random guesses in the scenario's box (reach-full only), seeded."""
         rng = np.random.default_rng(seed)
-        firsts = list(self.sc.guesses)
-        if self.objective != "static":
-            # side entry: from abeam of where the robot will be, across the path
-            x, y = self.sc.path.pos(self.sc.phi0 + self.cfg.omega * self.t_move)
-            side = (float(x), float(y) + self.dstart + self.model.human_radius + 0.05)
-            firsts.insert(0, side)
-        out = [self.guess(g, None) for g in firsts[: self.settings.starts]]
         (bx, by) = self.sc.box
-        while len(out) < self.settings.starts:
-            out.append(self.guess((rng.uniform(*bx), rng.uniform(*by)), rng))
-        return out
+        return [self.guess((rng.uniform(*bx), rng.uniform(*by)), rng)
+                for _ in range(self.settings.random_starts)]
 
     # ---- solve and re-simulate -----------------------------------------------------------------
     def resimulate(self, w: np.ndarray, record: bool = False) -> tuple[dict[str, Any], Any]:
@@ -308,35 +321,112 @@ class Problem:
         """The quantity the search worsens, from the kernel's trajectory (smaller is worse)."""
         if self.objective == "contact":
             return -m["speed_at_contact"]
-        return 0.0 if (m["d_rest"] == 0.0) else m["d_final"]
+        if m["d_rest"] == 0.0:
+            return 0.0
+        # at rest: the separation there; still moving at the end (it passed the human, or
+        # creeps): the closest approach, if that is smaller
+        return m["d_final"] if m["at_rest"] else min(m["d_final"], m["d_min"])
+
+    def evaluate(self, x0: np.ndarray, err: np.ndarray, acc: np.ndarray
+                 ) -> dict[str, Any] | None:
+        """Kernel metrics of one falsifier candidate (None if it breaks the objective's premise:
+        'moving' needs the robot still moving when the human stops)."""
+        mo = Motion((float(x0[0]), float(x0[1])), tuple((float(a), float(b)) for a, b in acc),
+                    self.seg)
+        settle = self.model.worst_age + 2.0 * self.cfg.dt + \
+            (self.t_move if self.objective == "moving" else 0.0)
+        traj = resim.simulate(self.cfg, self.sc, self.model, mo, (float(err[0]), float(err[1])),
+                              horizon=self.T, stop_at_contact=self.objective == "contact",
+                              settle_after=None if self.objective == "contact" else settle)
+        if self.objective == "moving":
+            k = int(round(self.t_move / self.cfg.dt))
+            if k < len(traj.omega) and traj.omega[k] < 0.05 * self.cfg.omega:
+                return None
+        m = traj.metrics()
+        m["x0"] = [float(x0[0]), float(x0[1])]
+        m["err"] = [float(err[0]), float(err[1])]
+        m["acc"] = [[float(a), float(b)] for a, b in acc]
+        m["seg"] = self.seg
+        return m
+
+    def seeds(self, evals: list[tuple[float, str, Any]]) -> list[tuple[str, float, Any]]:
+        """The ipopt seeds: the best falsifier candidates, the first ones of distinct approach
+        angles (tag up to ' b='), then the next best."""
+        order = sorted(range(len(evals)), key=lambda i: evals[i][0])
+        first, used = [], set()
+        for i in order:
+            key = evals[i][1].split(" b=")[0]
+            if key not in used:
+                used.add(key)
+                first.append(i)
+        pick = first[: self.settings.starts]
+        pick += [i for i in order if i not in pick][: self.settings.starts - len(pick)]
+        out = [evals[i] for i in pick]
+        return [(tag, value, cand) for value, tag, cand in out]
 
     def run(self, seed: int = 0) -> dict[str, Any]:
+        """Falsifier grid through the kernel, then ipopt from its best candidates; every value
+        reported is the kernel's (re-simulated), the best over everything evaluated."""
         t0 = time.perf_counter()
+        pool: list[dict[str, Any]] = []
+        evals = []
+        for x0, err, acc, tag in falsify.candidates(self, self.settings.full_grid):
+            m = self.evaluate(x0, err, acc)
+            if m is None:
+                continue
+            m["source"], m["tag"] = "falsifier", tag
+            m["w"] = np.concatenate([x0, err, acc.ravel(), np.zeros(5 * self.N)])
+            pool.append(m)
+            evals.append((self.true_value(m), tag, (x0, err, acc)))
+        t_falsify = time.perf_counter() - t0
+        t1 = time.perf_counter()
         self.build()
-        t_build = time.perf_counter() - t0
-        runs = []
-        for w0 in self.starts(seed):
+        t_build = time.perf_counter() - t1
+        t1 = time.perf_counter()
+        starts = [(tag, v, self.pack(*cand)) for tag, v, cand in self.seeds(evals)]
+        if not starts:  # no structured candidate fits the box: the scenario's own guesses
+            starts = [(f"guess {g}", float("nan"), self.guess(g, None)) for g in self.sc.guesses]
+        starts += [(f"random {i}", float("nan"), w)
+                   for i, w in enumerate(self.random_starts(seed))]
+        ipopt_runs = []
+        for tag, v0, w0 in starts:
+            ts = time.perf_counter()
             sol = self.solver(x0=w0, lbx=self.lbx, ubx=self.ubx, lbg=self.lbg, ubg=self.ubg)
             stats = self.solver.stats()
             w = np.array(sol["x"]).ravel()
-            # the start itself is admissible: it competes too, so every run yields a value
-            for cand, tag in ((w, stats.get("return_status", "?")), (w0, "start")):
-                if tag != "start" and not self.admissible(cand):
-                    tag = "infeasible:" + tag
-                m, _ = self.resimulate(cand)
-                m["surrogate_f"] = float(sol["f"]) if tag != "start" else float("nan")
-                m["ipopt"] = tag
-                m["w"] = cand
-                runs.append(m)
-        valid = [r for r in runs if not r["ipopt"].startswith("infeasible")]
-        best = min(valid, key=self.true_value)
-        best = dict(best)
+            status = str(stats.get("return_status", "?"))
+            adm = self.admissible(w)
+            m, _ = self.resimulate(w)
+            run = {"seed": tag, "status": status, "iterations": int(stats.get("iter_count", -1)),
+                   "converged": status in CONVERGED, "admissible": adm,
+                   "surrogate_f": float(sol["f"]), "value": self.true_value(m),
+                   "start_value": v0,
+                   "time": time.perf_counter() - ts}
+            ipopt_runs.append(run)
+            if adm:
+                m["source"], m["tag"] = ("ipopt (converged)" if run["converged"] else
+                                         "ipopt (not converged: a falsification witness)"), tag
+                m["ipopt"], m["w"] = status, w
+                pool.append(m)
+        t_ipopt = time.perf_counter() - t1
+        if not pool:
+            raise RuntimeError(f"{self.law}/{self.pset} {self.scenario} {self.objective}: no "
+                               "admissible start (the scenario's box holds no point outside "
+                               "every zone)")
+        # ties: a converged ipopt point first, then the falsifier, then a non-converged one
+        rank = {"ipopt (converged)": 0, "falsifier": 1}
+        best = dict(min(pool, key=lambda m: (round(self.true_value(m), 9),
+                                             rank.get(m["source"], 2))))
         w_best = best.pop("w")
+        falsifier_best = min((e[0] for e in evals), default=float("nan"))
         return {"law": self.law, "pset": self.pset, "scenario": self.scenario,
                 "objective": self.objective, "d_start": self.dstart, "horizon": self.T,
                 "speed": self.sc.speed(), "value": self.true_value(best), "best": best,
-                "starts": [{k: v for k, v in r.items() if k in
-                            ("ipopt", "surrogate_f", "d_final", "d_rest", "speed_at_contact",
-                             "contact", "d_min")} for r in runs],
-                "time_build": t_build, "time_total": time.perf_counter() - t0,
-                "_w": w_best}
+                "source": best["source"], "best_tag": best["tag"],
+                "ipopt_runs": ipopt_runs,
+                "ipopt_converged": any(r["converged"] and r["admissible"] for r in ipopt_runs),
+                "falsifier": {"candidates": len(evals), "best_value": falsifier_best},
+                "starts": [{"ipopt": r["status"], "surrogate_f": r["surrogate_f"],
+                            "value": r["value"]} for r in ipopt_runs],
+                "time_falsify": t_falsify, "time_build": t_build, "time_ipopt": t_ipopt,
+                "time_total": time.perf_counter() - t0, "_w": w_best}
