@@ -17,12 +17,26 @@ every bound checks that the stop command persists over the whole braking travel.
 - Human moving head-on at <= v_h: contact-free if D_trig - v_h (T_L + T_b) - s_b - v tau - v dt > 0;
   otherwise the robot's speed at contact is at most the braking profile's speed when the gap
   closes first (``headon_contact_speed``).
-- Orb/window against a human who may come from the side: no bound below the nominal speed (the
-  orb sees nothing at right angles; the window sees only its samples): v_contact <= v.
-- SSM (alone, or as a floor): with T_r >= T_L + a/j + tau + 3 dt, a_ssm <= a_phase min|x_d'|,
-  v_h(cfg) >= the human's speed and Z_d + C >= E, the ISO/TS 15066 argument gives halt before
-  contact (v_contact = 0) for any human motion; this is the standard's argument, not
-  machine-checked.
+- Any geometry, any direction of approach, any path with x_d' != 0 on the horizon
+  (``any_geometry_bound``): a law whose full stop depends on distance only has an isotropic
+  trigger D_trig on the true surface distance D (the kernel's distance is at most
+  D + v_h T_L + E - Z_d, and the window's sample 0 is at most v tau from the robot):
+    SSM (alone or as the floor): gamma_ssm = 1 iff d <= v_h,cfg T_r + C + Z_r, so
+      D_trig = v_h,cfg T_r + C + Z_r + Z_d - v_h T_L - E;
+    window: psi >= alpha_0 / d_0 >= psi_in iff d_0 <= alpha_0 r_in,h / sum alpha, so
+      D_trig = alpha_0 r_in,h / sum alpha + Z_d - v tau - v_h T_L - E;
+    fused max: the window's; fused mean with both weights: none (the orb has none); orb: none.
+  Proof: D(0) >= d_start > D_trig. Let t* be the first contact (D = 0) and t_e < t* the last
+  time with D = D_trig; on [t_e, t*] D <= D_trig, so every tick commands gamma = 1. From any
+  admissible state the reference speed then stays below the envelope f (full speed for
+  a/j + 3 dt, then the jerk-limited stop; the limiter's bound) and the robot's speed, a
+  first-order lag of it, below g = lag(f) with g(0) = v. |dD/dt| <= v_h + |v_robot|, so
+  D(t_e + s) >= D_trig - v_h s - int_0^s g. Contact needs s >= s* (the first root), and the
+  robot's speed at contact is at most g(s*) (g does not increase). No trigger or D_trig <= 0:
+  the bound is the nominal peak speed v.
+- Orb against a human who comes from the side: no bound below the nominal speed exists (the
+  ratio v.p / |p|^2 is <= 0 at right angles and behind; the search's side-entry witness
+  touches at the nominal speed, re-simulated through the kernel).
 """
 
 from __future__ import annotations
@@ -252,12 +266,82 @@ def ssm_conditions(cfg: Any, sc: Scenario, model: SystemModel) -> dict[str, Any]
             "a_available": a_avail}
 
 
+def isotropic_trigger(law: str, cfg: Any, sc: Scenario, model: SystemModel
+                      ) -> tuple[float | None, str]:
+    """The true surface distance below which the law commands gamma = 1 whatever the direction
+    of approach (None: the law has no such trigger), and which part of the law gives it."""
+    T_L = model.worst_age + cfg.dt
+    vh, E, Zd = model.human_speed, model.sensing_error, cfg.sensor_uncertainty
+    v = sc.speed()
+    trig: list[tuple[float, str]] = []
+    if law == "ssm" or (law == "fused_ssm" and cfg.ssm_floor):
+        c = cfg.ssm_human_speed * cfg.ssm_reaction_time + cfg.ssm_intrusion + \
+            cfg.ssm_robot_uncertainty
+        trig.append((c + Zd - vh * T_L - E, "SSM full stop"))
+    window_alone = law == "window" or (law == "fused_max" and cfg.beta_pw > 0) or \
+        (law in ("fused_mean", "fused_ssm") and cfg.beta_io == 0 and cfg.beta_pw > 0)
+    if window_alone:
+        n = int(cfg.window_n)
+        alpha = np.asarray(cfg.alpha[: n + 1], dtype=float)
+        if alpha[0] > 0:
+            trig.append((float(alpha[0] * cfg.r_in_h / alpha.sum()) + Zd - v * model.robot_lag
+                         - vh * T_L - E, "window sample 0"))
+    if not trig:
+        return None, "the orb has no distance-only full stop (it sees nothing at right angles)"
+    return max(trig)
+
+
+def robot_envelope(cfg: Any, sc: Scenario, model: SystemModel, t_max: float = 3.0
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Upper bound of the robot's speed after a stop command from any admissible state: the
+    reference's envelope (no lag) passed through the first-order lag, starting at v."""
+    t, f = braking_profile(cfg, sc, model.with_(robot_lag=0.0), t_max)
+    tau = model.robot_lag
+    if tau <= 0.0:
+        return t, f
+    h = float(t[1] - t[0])
+    k = 1.0 - math.exp(-h / tau)
+    g = np.empty_like(f)
+    g[0] = sc.speed()
+    stop = int(np.argmax(f <= 0.0)) if (f <= 0.0).any() else len(f) - 1
+    for i in range(1, stop + 1):  # f does not increase: f at the step's start bounds it above
+        g[i] = g[i - 1] + (f[i - 1] - g[i - 1]) * k
+    # f = 0 from here on: the lag's exponential decay
+    g[stop + 1:] = g[stop] * (1.0 - k) ** np.arange(1, len(f) - stop)
+    return t, g
+
+
+REST_SPEED = 1e-4  # [m/s] below this the robot counts as at rest (as in the re-simulation)
+
+
+def any_geometry_bound(law: str, cfg: Any, sc: Scenario, model: SystemModel) -> dict[str, Any]:
+    """Proved upper bound on the robot's speed at contact for any geometry and any direction of
+    approach (the module docstring's proof); the nominal peak speed where no trigger exists."""
+    v = sc.speed()
+    D, why = isotropic_trigger(law, cfg, sc, model)
+    if D is None or D <= 0.0:
+        note = why if D is None else f"{why} comes too late: D_trig = {D:.4f} m <= 0"
+        return {"v_contact_max": v, "D_trig": D, "halts": False, "margin": None,
+                "kind": f"none below nominal speed: {note}"}
+    t, g = robot_envelope(cfg, sc, model)
+    h = float(t[1] - t[0])
+    travel = np.concatenate([[0.0], np.cumsum(g[:-1] * h)])  # upper sum: g does not increase
+    gap = D - model.human_speed * t - travel
+    k_rest = int(np.argmax(g < REST_SPEED)) if (g < REST_SPEED).any() else len(g) - 1
+    margin = float(gap[k_rest])
+    if not (gap <= 0).any():
+        vc = 0.0
+    else:
+        vc = float(g[int(np.argmax(gap <= 0))])
+    return {"v_contact_max": vc if vc >= REST_SPEED else 0.0, "D_trig": D, "margin": margin,
+            "halts": vc < REST_SPEED,
+            "kind": f"any geometry, {why} at D_trig = {D:.4f} m"
+                    + ("; at rest before contact" if vc < REST_SPEED else "")}
+
+
 def contact_bound(law: str, cfg: Any, sc: Scenario, model: SystemModel) -> dict[str, Any]:
     """Upper bound on the robot's speed at contact for any admissible human motion."""
-    v = sc.speed()
+    b = any_geometry_bound(law, cfg, sc, model)
     if law in ("ssm", "fused_ssm"):
-        c = ssm_conditions(cfg, sc, model)
-        if c["holds"]:
-            return {"v_contact_max": 0.0, "kind": "ISO SSM argument", **c}
-        return {"v_contact_max": v, "kind": "trivial (SSM premises fail)", **c}
-    return {"v_contact_max": v, "kind": "trivial: side entry is unseen"}
+        b.update(ssm_conditions(cfg, sc, model))
+    return b

@@ -81,9 +81,17 @@ def synthesise(name: str, law_cfg: dict[str, Any], v: float, L: float, model: Sy
         * sum(a) / a[0] if a[0] > 0 else None
     out["required_trigger_distance"] = need
     c = bounds.ssm_conditions(base, sc, model)
+
+    def ssm_halts(tr: float) -> bool:
+        cfg = cfg_with(law="ssm", ssm_reaction_time=tr, ssm_human_speed=model.human_speed)
+        return bool(bounds.any_geometry_bound("ssm", cfg, sc, model)["halts"])
+
     out["ssm"] = {"ssm_reaction_time_min": c["T_r_needed"], "ssm_deceleration_max":
                   c["a_available"], "ssm_human_speed_min": model.human_speed,
-                  "sensor_uncertainty_plus_intrusion_min": model.sensing_error}
+                  "sensor_uncertainty_plus_intrusion_min": model.sensing_error,
+                  # the proved any-geometry bound (bounds.any_geometry_bound): at rest before
+                  # contact from any direction, with v_h,cfg = the model's human speed
+                  "ssm_reaction_time_any_geometry": _smallest(ssm_halts, 1e-3, 5.0)}
     return out
 
 
