@@ -1,6 +1,8 @@
 # analysis/reach/reach.mk: worst-case search, proved bounds and parameter synthesis (issue 4).
-# `make reach` is the default run (a few minutes on 2 cores), `make reach-full` the exhaustive
-# one (every scenario x objective, 6 starts; long); outputs under $(OUT)/reach[-full].
+# `make reach` is the default run (structured falsifier grid through the kernel, one ipopt run
+# seeded by its best candidate per problem; about 2-3 minutes on 2 idle cores), `make reach-full`
+# the exhaustive one (every scenario x objective, finer grid, 4 seeded + 2 random ipopt starts on
+# the 5 ms optimiser grid; long); outputs under $(OUT)/reach[-full].
 REACH_JOBS ?= 2
 REACH_SEED ?= 0
 

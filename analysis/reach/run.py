@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -43,7 +44,31 @@ def bound_for(r: dict[str, Any], model: SystemModel) -> tuple[float | None, str]
     if r["objective"] == "static" and sc.path.kind == "straight":
         b = bounds.static_bound(r["law"], cfg, sc, model)
         return b["d_rest_min"], b["why"]
+    if r["objective"] == "moving":
+        b = bounds.any_geometry_bound(r["law"], cfg, sc, model)
+        if b["halts"]:
+            return 0.0, b["kind"] + " (no contact: d_rest >= 0)"
     return None, "no closed form"
+
+
+def geometry(r: dict[str, Any]) -> str:
+    """Where the worst case came from: the scenario and the approach of its human motion."""
+    tag = r.get("best_tag", "")
+    if r["objective"] == "static":
+        return f"{r['scenario']}: human standing on the path (head-on)"
+    th = None
+    if "theta=" in tag:
+        th = float(tag.split("theta=")[1].split()[0])
+    else:  # an ipopt point from a random start: the angle of the human's last velocity
+        acc = np.array(r["best"]["acc"])
+        vel = acc.sum(axis=0)
+        if np.linalg.norm(vel) > 1e-9:
+            th = float(np.degrees(np.arctan2(abs(vel[1]), -vel[0])))
+    what = "unknown" if th is None else ("head-on" if th < 20 else "oblique from ahead"
+                                         if th < 70 else "side entry" if th <= 100 else
+                                         "side entry from behind")
+    verb = "touches the robot" if r["objective"] == "contact" else "walks in and stops"
+    return f"{r['scenario']}: {verb}, {what}" + ("" if th is None else f" (theta {th:.0f} deg)")
 
 
 def check(r: dict[str, Any], model: SystemModel) -> dict[str, Any]:
@@ -117,9 +142,60 @@ def _with_speed(sc: cases.Scenario, v: float) -> cases.Scenario:
     return _S(sc.name, sc.path, sc.phi0, sc.box)
 
 
+SIDE_ENTRY_NOTE = (
+    "side entry: the orb, window and fused laws (without the SSM floor) have no bound below "
+    "the nominal speed for a human who enters from the side: the orb's ratio v.p/|p|^2 is <= 0 "
+    "at right angles and behind, and the window's full stop (sample 0 within "
+    "alpha_0 r_in,h / sum alpha) comes later than the sensing latency lets a 2 m/s hand "
+    "travel. The witnesses below (found by search, re-simulated) touch at that speed.")
+
+
+def _fmt(x: float | None, nd: int = 4) -> str:
+    return "-" if x is None else f"{x:.{nd}f}"
+
+
+def print_tables(results: list[dict[str, Any]], synth: list[dict[str, Any]]) -> None:
+    """The worst-case table (found vs proved), the side-entry witnesses, the synthesis."""
+    print("worst cases: 'found' = found by search (lower bound on the worst case, kernel "
+          "re-simulation); 'bound' = proved bound (real-number model, analysis/reach/bounds.py)")
+    print(f"{'law/pset':18} {'objective':8} {'found':>8} {'bound':>8} {'holds':5} "
+          f"{'ipopt':9} {'source':10} geometry of the worst case / bound kind")
+    for r in results:
+        conv = "converged" if r["ipopt_converged"] else "no"
+        src = "ipopt" if r["source"].startswith("ipopt") else "falsifier"
+        print(f"{r['law'] + '/' + r['pset']:18} {r['objective']:8} {r['found']:8.4f} "
+              f"{_fmt(r['bound']):>8} {'yes' if r['bound_ok'] else 'NO':5} {conv:9} "
+              f"{src:10} {r['geometry']}")
+        print(f"{'':72} bound: {r['bound_kind']}")
+    print("\nunits: static/moving: separation at rest [m] (0: touched while moving); contact: "
+          "robot speed at the first contact [m/s]")
+    print("\n" + SIDE_ENTRY_NOTE)
+    for r in results:
+        if r["objective"] == "contact" and r["law"] not in ("ssm", "fused_ssm"):
+            print(f"  {r['law'] + '/' + r['pset']:18} {r['scenario']:10} witness "
+                  f"{r['found']:.4f} m/s of nominal {r['speed']:.4f} m/s "
+                  f"({100 * r['found'] / r['speed']:.0f} %), {r['geometry']}")
+    print("\nparameter synthesis (tier 1: at rest before contact; head-on bound for kappa, "
+          "r_in_h, Delta; any-path window bound; SSM: premises and the any-geometry bound)")
+    for s in synth:
+        t1, ssm = s["tier1"], s["ssm"]
+        print(f"  {s['setting']}:")
+        print(f"    kappa_in >= {_fmt(t1['kappa_in'], 3)} s (kappa_out >= kappa_in; paper ratio 3: "
+              f"{_fmt(t1['kappa_out_paper_ratio'], 3)} s), r_in_h >= {_fmt(t1['r_in_h'], 3)} m "
+              f"(any path: {_fmt(t1['r_in_h_any_path'], 3)} m), Delta >= "
+              f"{_fmt(t1['window_delta'], 3)}")
+        print(f"    SSM: v_h >= {ssm['ssm_human_speed_min']} m/s, a <= "
+              f"{ssm['ssm_deceleration_max']:.2f} m/s^2, C + Z_d >= "
+              f"{ssm['sensor_uncertainty_plus_intrusion_min']} m, T_r >= "
+              f"{ssm['ssm_reaction_time_min']:.4f} s (ISO premises), T_r >= "
+              f"{_fmt(ssm['ssm_reaction_time_any_geometry'])} s (proved halt, any geometry)")
+        print(f"    tier 2: {s['tier2'].get('note', s['tier2'])}")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--full", action="store_true", help="every scenario x objective, 6 starts")
+    ap.add_argument("--full", action="store_true",
+                    help="every scenario x objective, finer falsifier grid, 6 ipopt starts")
     ap.add_argument("--out", default="out/reach")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--seed", type=int, default=0)
@@ -131,8 +207,9 @@ def main(argv: list[str] | None = None) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     model = SystemModel()
-    settings = search.Settings(starts=6, max_iter=200) if args.full else \
-        search.Settings(starts=2, max_iter=40, horizon_static=5.0)
+    settings = search.Settings(starts=4, random_starts=2, full_grid=True, max_iter=300,
+                               max_cpu=30.0) if args.full else \
+        search.DEFAULT
     todo = [c for c in cases.CASES if not args.only or "/".join(c) == args.only]
     jobs = [(law, pset, s, o, model, settings, args.seed) for law, pset in todo
             for s, o in (FULL if args.full else QUICK)]
@@ -140,17 +217,24 @@ def main(argv: list[str] | None = None) -> int:
     with ProcessPoolExecutor(max_workers=max(1, args.jobs)) as ex:
         for r in tqdm(ex.map(_solve, jobs), total=len(jobs), file=sys.stderr, desc="search"):
             r.update(check(r, model))
+            r["geometry"] = geometry(r)
             results.append(r)
-    t_search = time.perf_counter() - t0
+    stages = {"search": time.perf_counter() - t0}
+    t1 = time.perf_counter()
     synth = synthesis.paper_settings(model)
+    stages["synthesis"] = time.perf_counter() - t1
+    t1 = time.perf_counter()
     sweep = speed_sweep(model)
+    psweep = parameter_sweep(model)
+    stages["sweeps"] = time.perf_counter() - t1
+    t1 = time.perf_counter()
     # plots
     for obj in ("static", "moving", "contact"):
         sel = [r for r in results if r["objective"] == obj]
         if sel:
             plots.worst_cases(sel, out / f"worst_{obj}.png")
     plots.separation_vs_speed(sweep, out / "bound_vs_speed.png")
-    plots.separation_vs_parameter(parameter_sweep(model), out / "bound_vs_parameters.png")
+    plots.separation_vs_parameter(psweep, out / "bound_vs_parameters.png")
     worst = sorted([r for r in results if r["objective"] == "contact"],
                    key=lambda r: -r["found"])[:3]
     for i, r in enumerate(worst):
@@ -160,35 +244,29 @@ def main(argv: list[str] | None = None) -> int:
                          f"{r['found']:.3f} m/s at contact", out / f"worst_traj_{i}.png")
     for r in results:
         r["w"] = [float(x) for x in r.pop("_w")]
-    # table
-    print(f"{'law/pset':22} {'scenario':10} {'objective':8} {'found':>9} {'bound':>9} ok  "
-          f"{'contact':7} {'t[s]':>5}")
-    for r in results:
-        b = "-" if r["bound"] is None else f"{r['bound']:.4f}"
-        print(f"{r['law'] + '/' + r['pset']:22} {r['scenario']:10} {r['objective']:8} "
-              f"{r['found']:9.4f} {b:>9} {'yes' if r['bound_ok'] else 'NO ':3} "
-              f"{str(r['best']['contact']):7} {r['time_total']:5.1f}")
-    print("\nparameter synthesis (head-on bound; tier 1: at rest before contact, tier 2: "
-          "contact speed <= ISO/TS 15066 hand transient speed)")
-    for s in synth:
-        t1 = s["tier1"]
-        print(f"  {s['setting']}: kappa_in >= {t1['kappa_in']:.3f} s (kappa_out >= kappa_in), "
-              f"r_in_h >= {t1['r_in_h']:.3f} m (any path: {t1['r_in_h_any_path']:.3f} m), "
-              f"Delta >= {t1['window_delta']}, SSM T_r >= {s['ssm']['ssm_reaction_time_min']:.4f}"
-              f" s, a <= {s['ssm']['ssm_deceleration_max']:.2f} m/s^2, v_h >= "
-              f"{s['ssm']['ssm_human_speed_min']} m/s; "
-              f"tier 2: {s['tier2'].get('note', s['tier2'])}")
+    stages["plots"] = time.perf_counter() - t1
+    print_tables(results, synth)
     elapsed = time.perf_counter() - t0
     doc = {"model": model.to_dict(), "settings": settings.__dict__, "seed": args.seed,
            "full": args.full, "results": results, "synthesis": synth, "speed_sweep": sweep,
            "all_bounds_hold": all(r["bound_ok"] for r in results),
-           "time_search_s": t_search, "time_total_s": elapsed,
-           "labels": {"found": "search (falsification): a lower bound on how bad the worst case "
-                               "is, re-simulated through the kernel",
+           "time_search_s": stages["search"], "time_total_s": elapsed, "time_stages_s": stages,
+           "jobs": args.jobs, "load_average": list(os.getloadavg()),
+           "search_cpu_s": {k: sum(r[f"time_{k}"] for r in results)
+                            for k in ("falsify", "build", "ipopt")},
+           "labels": {"found": "found by search (a lower bound on the worst case): the worst "
+                               "of the falsifier grid and the ipopt points, re-simulated "
+                               "through the kernel; 'source' says which, 'ipopt_converged' "
+                               "whether ipopt reached a local optimum of the surrogate",
                       "bound": "closed form, proved in the real-number model under the "
                                "assumptions of analysis/reach/bounds.py"}}
     (out / "reach.json").write_text(json.dumps(doc, indent=1, default=float))
-    print(f"\nsearch {t_search:.1f} s, total {elapsed:.1f} s; wrote {out / 'reach.json'}")
+    cpu = doc["search_cpu_s"]
+    print("\nrun time [s, wall]: " + ", ".join(f"{k} {v:.1f}" for k, v in stages.items())
+          + f", total {elapsed:.1f} (jobs {args.jobs}, load average at the end "
+          + " ".join(f"{x:.2f}" for x in os.getloadavg()) + "); search CPU: "
+          + ", ".join(f"{k} {v:.1f}" for k, v in cpu.items()))
+    print(f"wrote {out / 'reach.json'}")
     return 0 if doc["all_bounds_hold"] else 1
 
 
