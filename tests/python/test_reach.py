@@ -1,5 +1,7 @@
 """Reachability analysis (analysis/reach): CasADi vs kernel, known closed-form answers, a weakened
-law reported unsafe, determinism for a seed, the limiter's stopping bound."""
+law reported unsafe, determinism for a seed, the limiter's stopping bound, the default search's
+side-entry witness against the orb (and that it needs the structured side starts), the proved
+any-geometry bound against the kernel's braking and against the search."""
 
 from __future__ import annotations
 
@@ -9,7 +11,7 @@ import phaseguard as pg
 import pytest
 
 from analysis import casadi_laws as cl
-from analysis.reach import bounds, cases, resim, search
+from analysis.reach import bounds, cases, falsify, resim, search
 from analysis.reach.human import Motion
 from analysis.reach.model import SystemModel
 
@@ -80,9 +82,11 @@ def test_weakened_law_is_reported_unsafe(monkeypatch: pytest.MonkeyPatch) -> Non
                         search.Settings(**{**SMALL.__dict__, "horizon_static": 5.0}))
     r = pr.run(seed=0)
     b_ = r["best"]
-    # unsafe: it hits the static human while moving, or is still at half speed within 3 cm
+    # unsafe: it hits the static human while moving, or passes within 3 cm at half speed (a point
+    # human of radius 0 is touched only on a tick exactly on it)
     assert (b_["contact"] and b_["speed_at_contact"] > 0.1) or \
-        (b_["d_final"] < 0.03 and b_["speed_final"] > 0.1)
+        (b_["d_min"] < 0.03 and b_["speed_at_d_min"] > 0.1)
+    assert r["value"] < 0.03
     b = bounds.static_bound("fused_mean", pr.cfg, pr.sc, IDEAL)
     assert b["d_rest_min"] is None or b["d_rest_min"] <= 0.0
     # the unweakened orb on the same problem is safe
@@ -130,3 +134,69 @@ def test_parameter_sweep_bound_grows_with_the_stand_off():
     k = rows["kappa_in"]
     at_paper = k["d_rest_min"][int(np.argmin(np.abs(np.array(k["values"]) - 0.5)))]
     assert 0.2 < at_paper < 0.3  # 2 kappa_in v = 0.3 m minus the limiter's braking travel
+
+
+def test_default_search_finds_the_orbs_side_entry_contact() -> None:
+    """Oracle: a human entering from the side of the straight path is unseen by the orb
+    (v.p <= 0 at right angles and behind), so the nominal orb with the paper's Fig. 3 parameters
+    touches at (almost) its nominal 0.3 m/s; the default search must find it, and the proved
+    bound (the nominal speed: no bound below it exists) must hold."""
+    pr = search.Problem("orb_nominal", "fig3", "tangential", "contact", SystemModel(),
+                        search.DEFAULT)
+    r = pr.run(seed=0)
+    assert r["best"]["contact"] and r["best"]["speed_at_contact"] >= 0.29
+    assert "theta=" in r["best_tag"] and float(r["best_tag"].split("theta=")[1].split()[0]) >= 90
+    b = bounds.contact_bound("orb_nominal", pr.cfg, pr.sc, SystemModel())
+    assert b["v_contact_max"] == pytest.approx(0.3) and not b["halts"]
+    assert r["best"]["speed_at_contact"] <= b["v_contact_max"] + 1e-9
+    for run in r["ipopt_runs"]:  # converged is reported as ipopt says, never upgraded
+        assert run["converged"] == (run["status"] in search.CONVERGED)
+
+
+def test_side_entry_needs_the_structured_side_starts(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Test of the test above: with only head-on and oblique-from-ahead starts the search misses
+    the side-entry contact of the Exp. I orb (so the side starts are what finds it; with Fig. 3's
+    smaller orb an oblique rush from ahead already touches at full speed)."""
+    monkeypatch.setattr(falsify, "ANGLES", (0.0, 45.0))
+    r = search.Problem("orb_nominal", "I", "tangential", "contact", SystemModel(),
+                       search.DEFAULT).run(seed=0)
+    assert r["best"]["speed_at_contact"] < 0.29
+
+
+@pytest.mark.parametrize("omega,rate", [(0.15, 0.0), (0.15, 2.0), (0.15, -2.0), (0.05, 2.0),
+                                        (0.1, 0.5)])
+def test_robot_envelope_bounds_the_kernels_braking(omega: float, rate: float) -> None:
+    """The any-geometry bound's premise: after a stop command from any admissible phase state,
+    the kernel's limiter with the robot's first-order lag stays below robot_envelope."""
+    sc = cases.SCENARIOS["tangential"]
+    model = SystemModel()
+    cfg = cases.make_config("ssm", "default", sc.omega())
+    t_env, g = bounds.robot_envelope(cfg, sc, model)
+    st, nxt = pg.ffi.new("PgPhase*"), pg.ffi.new("PgPhase*")
+    st.phi, st.omega, st.omega_rate = 0.1, omega, rate
+    length, dt, tau = sc.path.length, cfg.dt, model.robot_lag
+    v_robot = sc.speed()  # the robot's speed before the command (at most the nominal one)
+    for i in range(1, 400):
+        assert pg.lib.pg_phase_advance(cfg.cdata, st, 0.0, nxt) == 0
+        st[0] = nxt[0]
+        v_robot += (st.omega * length - v_robot) * dt / (tau + dt)
+        assert v_robot <= np.interp(i * dt, t_env, g) + 1e-9
+
+
+def test_ssm_with_synthesised_reaction_time_is_never_touched() -> None:
+    """The SSM with T_r from the any-geometry synthesis (v_h,cfg = 2 m/s) is proved to be at rest
+    before any contact from any direction; the default contact search must agree (the human may
+    still walk into the halted robot: contact at speed 0)."""
+    from analysis.reach import synthesis
+
+    model = SystemModel()
+    sc = cases.SCENARIOS["tangential"]
+    syn = synthesis.synthesise("t", {}, sc.speed(), sc.path.length, model)
+    tr = syn["ssm"]["ssm_reaction_time_any_geometry"]
+    cases_ps = {"ssm_reaction_time": tr * 1.001, "ssm_human_speed": model.human_speed}
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setitem(cases.PARAM_SETS, "synth", cases_ps)
+        pr = search.Problem("ssm", "synth", "tangential", "contact", model, search.DEFAULT)
+        assert bounds.contact_bound("ssm", pr.cfg, pr.sc, model)["halts"]
+        r = pr.run(seed=0)
+    assert r["best"]["speed_at_contact"] < bounds.REST_SPEED
