@@ -387,6 +387,7 @@ def main() -> int:
                      if cas is not None else None)
         results.append({"R": nr, "H": nh, "n": n, "n_window_points": nw, "pg_step_ns": ns,
                         "pg_step_ns_median": row["pg_step_ns_median"], "floor_ns": fl,
+                        "validate_and_limiter_ns": row["fixed_ns"],
                         "ratio_floor": ns / fl, "numpy_ns": ref_ns, "speedup_numpy": ref_ns / ns,
                         "casadi_ns": cas, "casadi_ns_median": row.get("casadi_ns_median"),
                         "speedup_casadi": (cas / ns) if cas else None,
@@ -422,6 +423,11 @@ def main() -> int:
           " with nothing to skip see make test-wcet and docs/wcet.md)")
     if casadi_note:
         print(f"\n{casadi_note}")
+    r0 = results[0]
+    print(f"\nper-tick work of pg_step that CasADi's function does not do, at "
+          f"({r0['R']}, {r0['H']}, {r0['n']}): pg_config_validate + pg_phase_advance timed alone "
+          f"{r0['validate_and_limiter_ns']:.0f} ns of its {r0['pg_step_ns']:.0f} ns (the input "
+          "check, also absent from CasADi's function, is internal and not timed alone)")
     worst = max(max(r["abs_diff_vs_numpy"].values()) for r in results)
     print(f"\nlargest |pg_step - numpy reference| over the reported values: {worst:.3g}")
     diffs = [max(r["abs_diff_vs_casadi"].values()) for r in results if r["abs_diff_vs_casadi"]]

@@ -109,6 +109,22 @@ static void run_step(void* ctx, uint32_t calls)
     pg_bench_sink = acc;
 }
 
+/* The per-tick work of pg_step outside the laws that is callable on its own: the configuration
+ * validation and the phase-rate limiter (CasADi's generated function does neither). */
+static void run_fixed(void* ctx, uint32_t calls)
+{
+    KernelCtx* k = (KernelCtx*)ctx;
+    PgPhase next;
+    uint32_t c;
+    double acc = 0.0;
+    for (c = 0u; c < calls; ++c) {
+        acc += (double)pg_config_validate(&k->cfg);
+        (void)pg_phase_advance(&k->cfg, &k->in.phase, k->out.omega_target, &next);
+        acc += next.omega;
+    }
+    pg_bench_sink = acc;
+}
+
 static int read_doubles(FILE* f, double* x, uint32_t n)
 {
     uint32_t i;
@@ -198,6 +214,7 @@ int main(int argc, char** argv)
     while (read_case(f, &kernel_ctx)) {
         const PgInput* in = &kernel_ctx.in;
         Timing t_step;
+        Timing t_fixed;
         PgStatus st;
         st = pg_step(&kernel_ctx.cfg, in, &kernel_ctx.out);
         if (st != PG_OK) {
@@ -205,10 +222,13 @@ int main(int argc, char** argv)
             return 1;
         }
         t_step = time_fn(run_step, &kernel_ctx, 1.0);
+        t_fixed = time_fn(run_fixed, &kernel_ctx, 1.0);
         printf("{\"kind\": \"case\", \"R\": %u, \"H\": %u, \"n\": %u, \"W\": %u, ",
                (unsigned)in->n_robot, (unsigned)in->n_human, (unsigned)kernel_ctx.cfg.window_n,
                (unsigned)in->n_window_points);
         print_timing("pg_step", t_step);
+        printf(", ");
+        print_timing("fixed", t_fixed);
         printf(", \"gamma_io\": %.17g, \"gamma_pw\": %.17g, \"gamma_ssm\": %.17g, "
                "\"gamma_rsz\": %.17g, \"gamma\": %.17g, \"orb_ratio\": %.17g, \"psi\": %.17g",
                kernel_ctx.out.gamma_io, kernel_ctx.out.gamma_pw, kernel_ctx.out.gamma_ssm,
