@@ -29,7 +29,8 @@ PgStatus pg_fuse(double gamma_io, double gamma_pw, double beta_io, double beta_p
         /* a zero weight removes its law */
         const double g_io = (beta_io > 0.0) ? gamma_io : 0.0;
         const double g_pw = (beta_pw > 0.0) ? gamma_pw : 0.0;
-        *gamma = pg_max(g_io, g_pw);
+        /* in [0, 1] already (both are): the clamp changes nothing and states the range */
+        *gamma = pg_clamp(pg_max(g_io, g_pw), 0.0, 1.0);
     } else {
         /* normalise the weights first: beta * gamma can underflow for a tiny (even subnormal)
          * weight and drop its law, while beta / (beta_io + beta_pw) cannot (a lone law gets 1) */

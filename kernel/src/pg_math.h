@@ -53,15 +53,6 @@ static inline int pg_is_finite3(const double x[3])
     return (pg_is_finite(x[0]) + pg_is_finite(x[1]) + pg_is_finite(x[2]) == 3) ? 1 : 0;
 }
 
-/*@ requires valid: \valid_read(a + (0 .. 2)) && \valid_read(b + (0 .. 2));
-    assigns \nothing;
-    ensures def: pg_same(\result, pg_l_dot3(a, b));
- */
-static inline double pg_dot3(const double a[3], const double b[3])
-{
-    return (a[0] * b[0]) + (a[1] * b[1]) + (a[2] * b[2]);
-}
-
 /* Squared norm |a|^2: the same operations in the same order as pg_dot3(a, a), on local copies so
  * that Eva sees each product as a square (never negative). */
 /*@ requires valid: \valid_read(a + (0 .. 2));
@@ -74,6 +65,18 @@ static inline double pg_norm2(const double a[3])
     const double y = a[1];
     const double z = a[2];
     return (x * x) + (y * y) + (z * z);
+}
+
+/* a . b. For a == b (pg_dot3(p, p)) the same sum as pg_norm2, which computes it with the same
+ * operations in the same order (so the result is bit-identical) but as squares, so that Eva
+ * (non-relational) sees that it is never negative. */
+/*@ requires valid: \valid_read(a + (0 .. 2)) && \valid_read(b + (0 .. 2));
+    assigns \nothing;
+    ensures def: pg_same(\result, pg_l_dot3(a, b));
+ */
+static inline double pg_dot3(const double a[3], const double b[3])
+{
+    return (a == b) ? pg_norm2(a) : ((a[0] * b[0]) + (a[1] * b[1]) + (a[2] * b[2]));
 }
 
 /* Squared distance |a - b|^2. */

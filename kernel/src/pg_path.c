@@ -46,15 +46,22 @@ static double path_phase(const PgPath* path, double phi)
     return pg_clamp(p, 0.0, 1.0);
 }
 
-/* Index k of the segment [knot[k], knot[k+1]) holding p (the last one for p = 1): binary search. */
+/* Halvings of the binary search: hi - lo starts at n - 1 <= PG_MAX_WAYPOINTS - 1 = 255 and is at
+ * most ceil((hi - lo) / 2) after each, so 8 end it; one more is a margin. */
+#define PG_PATH_SEARCH_STEPS 9u
+
+/* Index k of the segment [knot[k], knot[k+1]) holding p (the last one for p = 1): binary search.
+ * lo < hi <= n - 1 <= 255 throughout, so mid = (lo + hi) / 2 cannot wrap, equals
+ * lo + (hi - lo) / 2, and is at most (254 + 255) / 2 = 254: each bound is evident from the
+ * values alone (no relation between lo and hi is needed to see mid < 255 and k + 1 <= 255). */
 static uint32_t path_segment(const PgPath* path, double p)
 {
     uint32_t lo = 0u;
     uint32_t hi = path->n - 1u;
     uint32_t steps;
-    /* at most log2(PG_MAX_WAYPOINTS) + 1 halvings */
-    for (steps = 0u; (steps < 32u) && ((hi - lo) > 1u); ++steps) {
-        const uint32_t mid = lo + ((hi - lo) / 2u);
+    /*@ loop unroll PG_PATH_SEARCH_STEPS; */
+    for (steps = 0u; (steps < PG_PATH_SEARCH_STEPS) && ((hi - lo) > 1u); ++steps) {
+        const uint32_t mid = (lo + hi) / 2u;
         if (path->knot[mid] <= p) {
             lo = mid;
         } else {

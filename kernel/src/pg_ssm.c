@@ -74,7 +74,9 @@ PgStatus pg_rsz_pair(const double x[3], const double xh[3], double margin, doubl
     }
     *gamma = 0.0;
     if ((sqrt(pg_dist2(x, xh)) - margin) < radius) {
-        *gamma = 1.0 - speed_factor;
+        /* speed_factor in [0, 1] (checked), so 1 - speed_factor is too: the clamp changes
+         * nothing and states the range */
+        *gamma = pg_clamp(1.0 - speed_factor, 0.0, 1.0);
     }
     return PG_OK;
 }
