@@ -9,10 +9,18 @@
 
 static void step(void)
 {
+    PgStatus st;
     any_valid_config(&cfg);
     ANY_BYTES(in);
-    (void)pg_step(&cfg, &in, &out);
+    st = pg_step(&cfg, &in, &out);
     check_step(&out, 1.0e3);
+    /* the reported distances and ratios are finite on every fault path here; a tick that passes
+     * pg_input_check has every measurement within its limit and its counts within capacity,
+     * which is harness (a)'s domain, where check_report_finite is proved (Eva cannot carry
+     * pg_input_check's verdict over the arrays back to the cells the scan reads) */
+    if (st != PG_OK) {
+        check_report_finite(&out);
+    }
     /* a configuration with any bytes: only the fail-safe gamma can be asserted here */
     ANY_BYTES(cfg);
     (void)pg_step(&cfg, &in, &out);
@@ -34,16 +42,19 @@ static void laws(void)
     ANY_BYTES(src);
     ANY_BYTES(fusion);
     (void)pg_orb_pair(x, v, xh, any_double(), any_double(), any_double(), src, &g);
-    check_gamma(g);
+    /*@ assert orb_pair_gamma: 0.0 <= g <= 1.0; */
     (void)pg_window_pair((const double(*)[3])samples, n, xh, any_double(), alpha, any_double(),
                          any_double(), &g);
-    check_gamma(g);
-    check_gamma(pg_window_blend(any_double(), any_double(), any_double()));
+    /*@ assert window_pair_gamma: 0.0 <= g <= 1.0; */
+    g = pg_window_blend(any_double(), any_double(), any_double());
+    /*@ assert window_blend_gamma: 0.0 <= g <= 1.0; */
     (void)pg_fuse(any_double(), any_double(), any_double(), any_double(), fusion, &g);
-    check_gamma(g);
+    /*@ assert fuse_gamma: 0.0 <= g <= 1.0; */
     ANY_BYTES(cfg);
     (void)pg_ssm_pair(&cfg, x, v, xh, any_double(), any_double(), &g);
+    /*@ assert ssm_pair_gamma: 0.0 <= g <= 1.0; */
     (void)pg_rsz_pair(x, xh, any_double(), any_double(), any_double(), &g);
+    /*@ assert rsz_pair_gamma: 0.0 <= g <= 1.0; */
 }
 
 static void phase(void)
@@ -77,9 +88,56 @@ static void path_helpers(void)
     (void)pg_path_fill_point(&path, &cfg, n, &in);
 }
 
+/* NULL pointers wherever the contracts allow them: the guards run and the fail-safe gamma is 1 */
+static void nulls(void)
+{
+    double g = 0.0;
+    double pos[3];
+    double dpos[3];
+    PgPhase s;
+    PgPhase next;
+    any_valid_config(&cfg);
+    ANY_BYTES(s);
+    (void)pg_step(NULL, &in, &out);
+    /*@ assert null_step_cfg: out.gamma == 1.0; */
+    (void)pg_step(&cfg, NULL, &out);
+    /*@ assert null_step_in: out.gamma == 1.0; */
+    (void)pg_step(&cfg, &in, NULL);
+    (void)pg_orb_pair(NULL, v, xh, 0.0, 1.0, 1.0, PG_ORB_SHAPED, &g);
+    /*@ assert null_orb: g == 1.0; */
+    (void)pg_orb_pair(x, v, xh, 0.0, 1.0, 1.0, PG_ORB_SHAPED, NULL);
+    g = 0.0;
+    (void)pg_window_pair(NULL, 2u, xh, 0.0, alpha, 1.0, 1.0, &g);
+    /*@ assert null_window: g == 1.0; */
+    (void)pg_window_pair((const double(*)[3])samples, 2u, xh, 0.0, alpha, 1.0, 1.0, NULL);
+    (void)pg_fuse(0.0, 0.0, 1.0, 1.0, PG_FUSION_MAX, NULL);
+    g = 0.0;
+    (void)pg_ssm_pair(NULL, x, v, xh, 0.0, 0.0, &g);
+    /*@ assert null_ssm: g == 1.0; */
+    (void)pg_ssm_pair(&cfg, x, v, xh, 0.0, 0.0, NULL);
+    g = 0.0;
+    (void)pg_rsz_pair(NULL, xh, 0.0, 1.0, 0.5, &g);
+    /*@ assert null_rsz: g == 1.0; */
+    (void)pg_rsz_pair(x, xh, 0.0, 1.0, 0.5, NULL);
+    (void)pg_config_validate(NULL);
+    (void)pg_phase_check(NULL, &s);
+    (void)pg_phase_check(&cfg, NULL);
+    (void)pg_phase_advance(NULL, &s, 0.0, &next);
+    (void)pg_phase_advance(&cfg, &s, 0.0, NULL);
+    (void)pg_path_validate(NULL);
+    (void)pg_path_eval(NULL, 0.0, pos, dpos);
+    (void)pg_path_eval(&path, 0.0, NULL, dpos);
+    (void)pg_path_window(&path, 0.0, 0.0, 1u, NULL);
+    (void)pg_path_fill_point(NULL, &cfg, 0u, &in);
+    (void)pg_path_fill_point(&path, NULL, 0u, &in);
+    (void)pg_path_fill_point(&path, &cfg, 0u, NULL);
+    pg_input_clear(NULL);
+}
+
 int main(void)
 {
     step();
+    nulls();
     laws();
     phase();
     path_helpers();

@@ -17,14 +17,15 @@ static void check_step(const PgOutput* out, double omega_max)
     /*@ assert omega_range: 0.0 <= out->omega_star <= omega_max; */
     /*@ assert phase_range: 0.0 <= out->phase.phi <= 1.0 && 0.0 <= out->phase.omega <= omega_max &&
           \is_finite(out->phase.omega_rate); */
-    /*@ assert finite_report: \is_finite(out->orb_ratio) && \is_finite(out->psi) &&
-          \is_finite(out->min_distance) && \is_finite(out->omega_target); */
 }
 
-/* a gamma written by a single-pair law, fusion or blend */
-static void check_gamma(double g)
+/* the numbers pg_step reports besides the gammas: finite */
+static void check_report_finite(const PgOutput* out)
 {
-    /*@ assert gamma_unit: 0.0 <= g <= 1.0; */
+    /*@ assert finite_orb_ratio: \is_finite(out->orb_ratio); */
+    /*@ assert finite_psi: \is_finite(out->psi); */
+    /*@ assert finite_min_distance: \is_finite(out->min_distance); */
+    /*@ assert finite_omega_target: \is_finite(out->omega_target); */
 }
 
 /* a phase state written by the phase functions */

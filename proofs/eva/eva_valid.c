@@ -6,6 +6,11 @@
 #include "eva_checks.h"
 #include "pg_internal.h"
 
+/* a gamma written by a single-pair law, fusion or blend */
+static void check_gamma(double g)
+{
+    /*@ assert gamma_unit: 0.0 <= g <= 1.0; */
+}
 
 static void step(void)
 {
@@ -13,6 +18,7 @@ static void step(void)
     any_valid_input(&in);
     (void)pg_step(&cfg, &in, &out);
     check_step(&out, 1.0e3);
+    check_report_finite(&out);
     pg_input_clear(&in);
 }
 

@@ -16,7 +16,11 @@ non-finite and lists each operation where Eva cannot exclude an intermediate inf
 other pass shows the outputs in range).
 
 "ok" is true only when every open alarm and every unproved harness assertion is listed with its
-reason in proofs/eva/known_alarms.json (PG_PROOFS_STRICT=1: only when there are none).
+reason in proofs/eva/known_alarms.json (PG_PROOFS_STRICT=1: only when there are none), and no
+kernel ACSL property is Invalid. Eva reduces its states by the kernel's ACSL properties it cannot
+establish (relational postconditions, loop invariants, call-site preconditions): each is listed
+per harness as a hypothesis of the result (WP's to prove). The passes are independent Frama-C
+sessions; --jobs (PG_EVA_JOBS) of them run at once.
 """
 
 from __future__ import annotations
@@ -31,6 +35,7 @@ import shlex
 import subprocess
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -86,27 +91,46 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--eva-opts", default="-eva-precision 1 -eva-split-return auto "
                     "-eva-warn-undefined-pointer-comparison none")
     ap.add_argument("--wp-opts", default="")
+    ap.add_argument("--jobs", type=int, default=int(os.environ.get("PG_EVA_JOBS", "1") or "1"),
+                    help="Frama-C sessions run at once (PG_EVA_JOBS; one per core)")
+    ap.add_argument("--no-informative", action="store_true",
+                    help="skip the informative -warn-special-float non-finite pass")
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     version = subprocess.run([args.frama_c, "-version"], stdout=subprocess.PIPE,
                              text=True).stdout.strip()
     kernel = [s for s in args.sources]
-    items = []
     commands = []
     t_all = time.monotonic()
-    passes = [(h, "none") for h in HARNESSES] + [("eva_valid.c", "non-finite")]
-    for harness, special in passes:
+    passes = [(h, "none") for h in HARNESSES]
+    if not args.no_informative:
+        passes.append(("eva_valid.c", "non-finite"))
+
+    def command(harness: str, special: str) -> tuple[str, list[str], Path]:
         name = harness[:-2] + ("" if special == "none" else "-strict")
         csv_path = out / f"{name}.csv"
-        log = out / f"{name}.log"
-        cmd = ([args.frama_c] + shlex.split(args.cpp) + kernel + [str(HERE / harness)]
+        # paths relative to the repository root (the run's working directory)
+        cmd = ([args.frama_c] + shlex.split(args.cpp) + kernel + [f"proofs/eva/{harness}"]
                + ["-eva"] + shlex.split(args.eva_opts) + ["-warn-special-float", special]
                + ["-then", "-report-csv", str(csv_path)]
                + ["-then", "-metrics", "-metrics-eva-cover"])
+        return name, cmd, csv_path
+
+    def one(pass_: tuple[str, str]) -> tuple[int, str, float]:
+        name, cmd, csv_path = command(*pass_)
+        if csv_path.exists():
+            csv_path.unlink()
+        return run(cmd, out / f"{name}.log")
+
+    # independent Frama-C sessions: --jobs of them at a time (one per core)
+    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        runs = list(pool.map(one, passes))
+    items = []
+    for (harness, special), (rc, text, secs) in zip(passes, runs, strict=True):
+        name, cmd, csv_path = command(harness, special)
         commands.append(" ".join(shlex.quote(c) for c in cmd))
-        rc, text, secs = run(cmd, log)
-        alarms, asserts = [], []
+        alarms, asserts, hyps = [], [], []
         if csv_path.exists():
             with csv_path.open() as f:
                 for row in csv.DictReader(f, delimiter="\t"):
@@ -123,6 +147,15 @@ def main(argv: list[str]) -> int:
                             (row["directory"] + "/" + row["file"]):
                         asserts.append({"where": where, "property": row["property"],
                                         "status": row["status"]})
+                    elif "proofs/eva" not in (row["directory"] + "/" + row["file"]) and \
+                            row["status"] in ("Unknown", "Invalid"):
+                        # a kernel contract, loop annotation or call-site precondition Eva
+                        # could not establish: Eva reduces its states by it (a hypothesis of
+                        # this result; WP's to prove, see wp.json)
+                        hyps.append({"where": where, "function": row["function"],
+                                     "kind": row["property kind"],
+                                     "property": row["property"][:160],
+                                     "status": row["status"]})
         for a in alarms:
             key = f"{harness[:-2]}|{a['where']}|{a['property']}"
             a["key"] = key
@@ -148,7 +181,11 @@ def main(argv: list[str]) -> int:
             "assertions_total": len(asserts),
             "assertions_unproved": unproved,
             "functions_with_unreached_statements": dead,
+            "hypotheses": len(hyps),
+            "hypotheses_invalid": sum(1 for h in hyps if h["status"] == "Invalid"),
+            "hypothesis_list": hyps,
             "ok": (rc == 0 and len(asserts) > 0 and
+                   not any(h["status"] == "Invalid" for h in hyps) and
                    all(a["reason"] for a in alarms) and all(u.get("reason") for u in unproved)
                    and not (STRICT and (alarms or unproved))) if gating else True,
         }
@@ -164,10 +201,15 @@ def main(argv: list[str]) -> int:
             print(f"  UNPROVED {a['where']}: {a['property']} ({a['status']})")
     gate = [i for i in items if i["gating"]]
     ok = all(i["ok"] for i in gate)
+    # statements unreached even under harness (b) (any bit pattern in every input) are dead
+    # defensive code: no input reaches them (coverage can only say the tests did not)
+    any_item = next((i for i in gate if i["harness"].endswith("eva_any.c")), None)
+    dead_any = [dict(c, unreached=c["total"] - c["reached"])
+                for c in (any_item["functions_with_unreached_statements"] if any_item else [])]
     result = {
         "tool": "frama-c-eva",
         "version": version,
-        "generated": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
+        "generated": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
         "command": " ;; ".join(commands),
         "model": "Eva abstract interpretation, IEEE-754 doubles (C Annex F), libc/libm "
                  "contracts of Frama-C 25",
@@ -178,9 +220,23 @@ def main(argv: list[str]) -> int:
                                                  if not a["reason"]),
                     "assertions_valid": sum(i["assertions_valid"] for i in gate),
                     "assertions_total": sum(i["assertions_total"] for i in gate),
+                    "hypotheses_kernel_acsl_unproved_by_eva": sum(i["hypotheses"] for i in gate),
                     "nonfinite_candidates_informative": sum(i["alarms"] for i in items
                                                             if not i["gating"]),
                     "wall_time_s": round(time.monotonic() - t_all, 1)},
+        "hypotheses_note": ("Eva reduces its states by every ACSL property it evaluates, proved "
+                            "or not: the kernel contracts, loop invariants and call-site "
+                            "preconditions it could not establish (hypothesis_list per harness; "
+                            "mostly relational ones, e.g. kappa_in <= kappa_out, or the ok <=> "
+                            "valid postconditions of the validators) are hypotheses of this "
+                            "result, for WP to prove (wp.json); an Invalid one fails the gate"),
+        "dead_defensive_code": {
+            "note": ("functions with statements Eva found unreachable under harness (b), any bit "
+                     "pattern in every input: defensive code no input of the harness reaches "
+                     "(harness (b) also passes NULL wherever a contract allows it); per "
+                     "function, from -metrics-eva-cover (counts, not the statements); harness "
+                     "(a) lists more: code reached only by invalid input"),
+            "functions": dead_any},
         "items": items,
     }
     Path(args.result).write_text(json.dumps(result, indent=2) + "\n")
