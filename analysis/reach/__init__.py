@@ -7,8 +7,9 @@
 - ``resim``: the re-simulation of a trajectory through the compiled kernel (the true values).
 - ``surrogate``: the same closed loop in CasADi (laws from analysis/casadi_laws.py) with the
   non-smooth pieces relaxed, for the optimiser only.
-- ``falsify``: the structured falsifier grid (head-on, oblique, side and behind-side entries)
-  run through the kernel; its best candidates seed ipopt.
+- ``falsify``: the structured falsifier grid (head-on, oblique, side and behind-side entries;
+  contacts at the horizon's end and, where the path is faster earlier, at earlier times) run
+  through the kernel; its best candidates seed ipopt.
 - ``search``: worst-case NLPs (multiple shooting, ipopt from the falsifier's seeds).
 - ``bounds``: closed-form bounds; ``synthesis``: smallest safe parameters; ``plots``; ``run``.
 """

@@ -8,8 +8,14 @@ Objectives (the human keypoint is a ball of radius ``model.human_radius``; d = s
 - ``moving``: the human moves (|v| <= v_h, |a| <= a_h) and stands still for the last
   ``model.settle`` s, while the robot is still moving when the human stops
   (Omega_star >= 5 % Omega); minimise d(T): how close does the robot come to rest?
-- ``contact``: the human moves for the whole horizon and touches the robot at T (d(T) <= 0);
+- ``contact``: the human moves and touches the robot at a contact node t_c (d(t_c) <= 0);
   maximise the robot's reference speed there (the kernel's value: speed at the first contact).
+  t_c is the node nearest to the kernel's first contact of the falsifier candidate that seeds
+  the run (the end of the horizon, or earlier: on the cosine path the nominal speed is highest
+  near the start, so an early contact is faster than one at T). The NLP of contact node n_c
+  (one solver per node, cached) has the shooting constraints of nodes 1..n_c only; the node
+  states after it and the human's accelerations on segments that start after it do not enter
+  it and are held at the seed's values (fixed by their bounds).
 
 The robot starts in steady motion with the human outside every zone (d(0) >= d_start). Each
 problem runs in three stages: the structured falsifier grid of analysis/reach/falsify.py through
@@ -131,22 +137,44 @@ class Problem:
         nodes = [mo.at(k * self.M * self.dt, knots) for k in range(self.N + 1)]
         return H, nodes
 
-    def build(self) -> None:
-        """The NLP: variables, bounds, constraints, objective; one ipopt solver."""
+    def _common(self) -> None:
+        """The pieces every NLP of the problem shares: the human's sensed and true positions as a
+        function of the decision vector, the surrogate's tick and interval functions."""
+        if hasattr(self, "hfun"):
+            return
         nw = 4 + 2 * self.nh + 5 * self.N
         w = ca.SX.sym("w", nw)
         x0, err, acc, _ = self.split(w)
         mo = self.motion(x0, acc)
         H, nodes = self.sensed(mo, err)
-        hfun = ca.Function("hum", [w], [ca.horzcat(*[ca.vertcat(*h) for h in H]),
-                                        ca.horzcat(*[ca.vertcat(*q) for q in nodes])])
-        tick = tick_function(self.cfg, self.sc, self.model, self.dt)
-        F = interval_function(tick, self.M).map(self.N)
+        self.hfun = ca.Function("hum", [w], [ca.horzcat(*[ca.vertcat(*h) for h in H]),
+                                             ca.horzcat(*[ca.vertcat(*q) for q in nodes])])
+        if self.nh:
+            _, vs = mo.knots()
+            self.vfun = ca.Function("v", [w], [ca.vertcat(*[ca.vertcat(*v) for v in vs])])
+        self.tick = tick_function(self.cfg, self.sc, self.model, self.dt)
+        self.F1 = interval_function(self.tick, self.M)
+        self._nlps: dict[int, dict[str, Any]] = {}
+
+    def build(self, n_c: int | None = None) -> None:
+        """The NLP of contact node n_c (default and other objectives: the last node): variables,
+        bounds, constraints, objective, one ipopt solver (cached per node); sets self.solver,
+        self.solver_g, self.lbx/ubx/lbg/ubg, self.fixed, self.n_c."""
+        self._common()
+        n_c = self.N if n_c is None else min(max(int(n_c), 1), self.N)
+        if n_c not in self._nlps:
+            self._nlps[n_c] = self._build(n_c)
+        for key, val in self._nlps[n_c].items():
+            setattr(self, key, val)
+
+    def _build(self, n_c: int) -> dict[str, Any]:
+        nw = 4 + 2 * self.nh + 5 * self.N
+        F = interval_function(self.tick, self.M).map(n_c)
         W = ca.MX.sym("w", nw)
-        Hm, Nm = hfun(W)
+        Hm, Nm = self.hfun(W)
         _, _, _, S = self.split(W)
-        S_prev = ca.horzcat(ca.DM(self.s0), S[:, :-1])
-        S_next = F(S_prev, Hm)
+        S_prev = ca.horzcat(ca.DM(self.s0), S[:, :n_c - 1])
+        S_next = F(S_prev, Hm[:, :n_c * self.M])
         rho = self.model.human_radius
 
         def dist(k: int) -> Any:
@@ -154,9 +182,9 @@ class Problem:
             e = ca.vertcat(s[3], s[4]) - Nm[:, k]
             return ca.sqrt(ca.dot(e, e) + 1e-12) - rho
 
-        g = [ca.vec(S_next - S)]
-        lbg = [np.zeros(5 * self.N)]
-        ubg = [np.zeros(5 * self.N)]
+        g = [ca.vec(S_next - S[:, :n_c])]
+        lbg = [np.zeros(5 * n_c)]
+        ubg = [np.zeros(5 * n_c)]
         g.append(ca.dot(W[2:4], W[2:4]))  # sensing error
         lbg.append([0.0])
         ubg.append([self.model.sensing_error ** 2])
@@ -164,9 +192,7 @@ class Problem:
         lbg.append([self.dstart])
         ubg.append([np.inf])
         if self.nh:
-            _, vs = mo.knots()
-            vfun = ca.Function("v", [w], [ca.vertcat(*[ca.vertcat(*v) for v in vs])])
-            V = ca.reshape(vfun(W), 2, self.nh + 1)
+            V = ca.reshape(self.vfun(W), 2, self.nh + 1)
             A = ca.reshape(W[4:4 + 2 * self.nh], 2, self.nh)
             g += [ca.sum1(V * V).T, ca.sum1(A * A).T]
             lbg += [np.zeros(self.nh + 1), np.zeros(self.nh)]
@@ -187,31 +213,40 @@ class Problem:
             lbg.append([0.05 * om])
             ubg.append([np.inf])
         if self.objective == "contact":
-            # touch at T (the re-simulation takes the speed at the first contact)
-            g.append(dist(self.N))
+            # touch at node n_c (the re-simulation takes the speed at the first contact)
+            g.append(dist(n_c))
             lbg.append([-np.inf])
             ubg.append([0.0])
-            dx, dy = self.sc.path.dpos(S[0, -1], ca)
-            f = -S[1, -1] * ca.sqrt(dx * dx + dy * dy + 1e-12)
+            dx, dy = self.sc.path.dpos(S[0, n_c - 1], ca)
+            f = -S[1, n_c - 1] * ca.sqrt(dx * dx + dy * dy + 1e-12)
         else:
             f = dist(self.N)
         (bx, by) = self.sc.box
         lbx = np.full(nw, -np.inf)
         ubx = np.full(nw, np.inf)
         lbx[0:2], ubx[0:2] = (bx[0], by[0]), (bx[1], by[1])
-        self.lbx, self.ubx = lbx, ubx
-        self.lbg, self.ubg = np.concatenate([np.ravel(x) for x in lbg]), \
-            np.concatenate([np.ravel(x) for x in ubg])
-        nlp = {"x": W, "f": f, "g": ca.vertcat(*g)}
-        self.nlp = nlp
+        # held at the seed: node states after n_c, accelerations of segments starting after it
+        t_c = n_c * self.M * self.dt
+        fixed = [4 + 2 * i + j for i in range(self.nh) if i * self.seg >= t_c - 1e-9
+                 for j in (0, 1)]
+        k0 = 4 + 2 * self.nh
+        fixed += list(range(k0 + 5 * n_c, nw))
         opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
                 "ipopt.max_iter": self.settings.max_iter,
                 "ipopt.max_cpu_time": self.settings.max_cpu, "ipopt.tol": 1e-7,
                 "ipopt.acceptable_tol": 1e-4}
-        self.solver = ca.nlpsol("worst", "ipopt", nlp, opts)
-        self.solver_g = ca.Function("g", [W], [nlp["g"]])
-        self.F1 = interval_function(tick, self.M)
-        self.hfun = hfun
+        nlp = {"x": W, "f": f, "g": ca.vertcat(*g)}
+        return {"solver": ca.nlpsol("worst", "ipopt", nlp, opts),
+                "solver_g": ca.Function("g", [W], [nlp["g"]]),
+                "lbx": lbx, "ubx": ubx, "fixed": np.array(fixed, dtype=int), "n_c": n_c,
+                "lbg": np.concatenate([np.ravel(x) for x in lbg]),
+                "ubg": np.concatenate([np.ravel(x) for x in ubg])}
+
+    def contact_node(self, t_c: float | None) -> int:
+        """The node nearest to the contact time t_c (None: the last node)."""
+        if t_c is None:
+            return self.N
+        return min(max(int(round(t_c / (self.M * self.dt))), 1), self.N)
 
     # ---- starts --------------------------------------------------------------------------------
     def guess(self, x0: tuple[float, float], rng: np.random.Generator | None) -> np.ndarray:
@@ -239,7 +274,8 @@ class Problem:
 
     def pack(self, x0: np.ndarray, err: np.ndarray, acc: np.ndarray) -> np.ndarray:
         """The decision vector of a human motion, with the node states simulated forward through
-        the surrogate (a consistent multiple-shooting start; needs build())."""
+        the surrogate (a consistent multiple-shooting start)."""
+        self._common()
         w = np.concatenate([np.asarray(x0, float), np.asarray(err, float),
                             np.asarray(acc, float).ravel(), np.zeros(5 * self.N)])
         Hm = np.array(self.hfun(w)[0])
@@ -306,11 +342,11 @@ class Problem:
 
     def admissible(self, w: np.ndarray, tol: float = 1e-5) -> bool:
         """Does w respect the model (sensing error, human speed/acceleration, start distance,
-        box, rest after t_move)? Infeasible ipopt exits are discarded."""
+        box, rest after t_move)? Infeasible ipopt exits are discarded (the current build)."""
         g = np.array(self.solver_g(w)).ravel() if hasattr(self, "solver_g") else None
         if g is None:
             return True
-        k = 5 * self.N  # skip the shooting gaps: the re-simulation does not use the nodes
+        k = 5 * self.n_c  # skip the shooting gaps: the re-simulation does not use the nodes
         scale = np.maximum(1.0, np.abs(self.lbg[k:]))
         ok_g = np.all(g[k:] >= self.lbg[k:] - tol * scale) and \
             np.all(g[k:] <= self.ubg[k:] + tol * np.maximum(1.0, np.abs(self.ubg[k:])))
@@ -349,7 +385,8 @@ class Problem:
         m["seg"] = self.seg
         return m
 
-    def seeds(self, evals: list[tuple[float, str, Any]]) -> list[tuple[str, float, Any]]:
+    def seeds(self, evals: list[tuple[float, str, Any, float]]
+              ) -> list[tuple[str, float, Any, float]]:
         """The ipopt seeds: the best falsifier candidates, the first ones of distinct approach
         angles (tag up to ' b='), then the next best."""
         order = sorted(range(len(evals)), key=lambda i: evals[i][0])
@@ -362,7 +399,7 @@ class Problem:
         pick = first[: self.settings.starts]
         pick += [i for i in order if i not in pick][: self.settings.starts - len(pick)]
         out = [evals[i] for i in pick]
-        return [(tag, value, cand) for value, tag, cand in out]
+        return [(tag, value, cand, t_c) for value, tag, cand, t_c in out]
 
     def run(self, seed: int = 0) -> dict[str, Any]:
         """Falsifier grid through the kernel, then ipopt from its best candidates; every value
@@ -370,30 +407,39 @@ class Problem:
         t0 = time.perf_counter()
         pool: list[dict[str, Any]] = []
         evals = []
-        for x0, err, acc, tag in falsify.candidates(self, self.settings.full_grid):
+        for x0, err, acc, tag, t_aim in falsify.candidates(self, self.settings.full_grid):
             m = self.evaluate(x0, err, acc)
             if m is None:
                 continue
             m["source"], m["tag"] = "falsifier", tag
             m["w"] = np.concatenate([x0, err, acc.ravel(), np.zeros(5 * self.N)])
             pool.append(m)
-            evals.append((self.true_value(m), tag, (x0, err, acc)))
+            # the ipopt contact node: the kernel's first contact, else the aimed time
+            t_c = m["t_contact"] if m.get("t_contact") is not None else t_aim
+            evals.append((self.true_value(m), tag, (x0, err, acc), t_c))
         t_falsify = time.perf_counter() - t0
         t1 = time.perf_counter()
-        self.build()
+        self._common()
         t_build = time.perf_counter() - t1
-        t1 = time.perf_counter()
-        starts = [(tag, v, self.pack(*cand)) for tag, v, cand in self.seeds(evals)]
+        t_ipopt = 0.0
+        starts = [(tag, v, self.pack(*cand), t_c) for tag, v, cand, t_c in self.seeds(evals)]
         if not starts:  # no structured candidate fits the box: the scenario's own guesses
-            starts = [(f"guess {g}", float("nan"), self.guess(g, None)) for g in self.sc.guesses]
-        starts += [(f"random {i}", float("nan"), w)
+            starts = [(f"guess {g}", float("nan"), self.guess(g, None), None)
+                      for g in self.sc.guesses]
+        starts += [(f"random {i}", float("nan"), w, None)
                    for i, w in enumerate(self.random_starts(seed))]
         ipopt_runs = []
-        for tag, v0, w0 in starts:
+        for tag, v0, w0, t_c in starts:
+            t1 = time.perf_counter()
+            self.build(self.contact_node(t_c if self.objective == "contact" else None))
+            t_build += time.perf_counter() - t1
             ts = time.perf_counter()
-            sol = self.solver(x0=w0, lbx=self.lbx, ubx=self.ubx, lbg=self.lbg, ubg=self.ubg)
+            lbx, ubx = self.lbx.copy(), self.ubx.copy()
+            lbx[self.fixed] = ubx[self.fixed] = w0[self.fixed]
+            sol = self.solver(x0=w0, lbx=lbx, ubx=ubx, lbg=self.lbg, ubg=self.ubg)
             stats = self.solver.stats()
             w = np.array(sol["x"]).ravel()
+            w[self.fixed] = w0[self.fixed]
             status = str(stats.get("return_status", "?"))
             adm = self.admissible(w)
             m, _ = self.resimulate(w)
@@ -401,14 +447,16 @@ class Problem:
                    "converged": status in CONVERGED, "admissible": adm,
                    "surrogate_f": float(sol["f"]), "value": self.true_value(m),
                    "start_value": v0,
+                   "contact_node_time": self.n_c * self.M * self.dt
+                   if self.objective == "contact" else None,
                    "time": time.perf_counter() - ts}
+            t_ipopt += run["time"]
             ipopt_runs.append(run)
             if adm:
                 m["source"], m["tag"] = ("ipopt (converged)" if run["converged"] else
                                          "ipopt (not converged: a falsification witness)"), tag
                 m["ipopt"], m["w"] = status, w
                 pool.append(m)
-        t_ipopt = time.perf_counter() - t1
         if not pool:
             raise RuntimeError(f"{self.law}/{self.pset} {self.scenario} {self.objective}: no "
                                "admissible start (the scenario's box holds no point outside "
