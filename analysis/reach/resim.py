@@ -46,6 +46,7 @@ class Trajectory:
             "speed_at_d_min": float(self.speed[k_min]),
             "contact": contact, "t_contact": float(self.t[k_c]) if contact else None,
             "speed_at_contact": float(self.speed[k_c]) if contact else 0.0,
+            "phi_contact": float(self.phi[k_c]) if contact else None,
             "d_final": float(self.d[-1]), "speed_final": float(self.speed[-1]),
             "at_rest": at_rest,
             # separation at rest; 0 if the robot touched the human while moving

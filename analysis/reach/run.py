@@ -68,7 +68,24 @@ def geometry(r: dict[str, Any]) -> str:
                                          if th < 70 else "side entry" if th <= 100 else
                                          "side entry from behind")
     verb = "touches the robot" if r["objective"] == "contact" else "walks in and stops"
-    return f"{r['scenario']}: {verb}, {what}" + ("" if th is None else f" (theta {th:.0f} deg)")
+    out = f"{r['scenario']}: {verb}, {what}" + ("" if th is None else f" (theta {th:.0f} deg)")
+    where = contact_point(r)
+    if where:
+        out += (f" at t = {where['t']:.3f} s, phi = {where['phi']:.3f} (nominal speed there "
+                f"{where['nominal_speed']:.4f} m/s)")
+    return out
+
+
+def contact_point(r: dict[str, Any]) -> dict[str, float] | None:
+    """Where along the path the worst contact happened: time, phase and the path's nominal
+    speed omega |x_d'(phi)| there (None: no contact)."""
+    b = r["best"]
+    if r["objective"] != "contact" or not b.get("contact") or b.get("phi_contact") is None:
+        return None
+    sc = cases.SCENARIOS[r["scenario"]]
+    dx, dy = sc.path.dpos(b["phi_contact"])
+    return {"t": b["t_contact"], "phi": b["phi_contact"],
+            "nominal_speed": float(sc.omega() * np.hypot(float(dx), float(dy)))}
 
 
 def check(r: dict[str, Any], model: SystemModel) -> dict[str, Any]:
@@ -218,6 +235,7 @@ def main(argv: list[str] | None = None) -> int:
         for r in tqdm(ex.map(_solve, jobs), total=len(jobs), file=sys.stderr, desc="search"):
             r.update(check(r, model))
             r["geometry"] = geometry(r)
+            r["contact_point"] = contact_point(r)
             results.append(r)
     stages = {"search": time.perf_counter() - t0}
     t1 = time.perf_counter()
