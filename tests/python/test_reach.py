@@ -200,3 +200,42 @@ def test_ssm_with_synthesised_reaction_time_is_never_touched() -> None:
         assert bounds.contact_bound("ssm", pr.cfg, pr.sc, model)["halts"]
         r = pr.run(seed=0)
     assert r["best"]["speed_at_contact"] < bounds.REST_SPEED
+
+
+def _cosine_nominal_speed(t: float) -> float:
+    """The cosine path's nominal speed omega |x_d'| at time t from the start phase 0.25."""
+    sc = cases.SCENARIOS["cosine"]
+    return sc.omega() * 2.0 * np.pi * sc.path.amplitude * abs(
+        np.sin(2.0 * np.pi * (sc.phi0 + sc.omega() * t)))
+
+
+# The window (Table IV II-A) does not see a 2 m/s hand that enters from the side in time (see
+# run.SIDE_ENTRY_NOTE), so such a contact comes at (almost) the nominal speed where it happens.
+# On the cosine path that speed is 0.22 m/s at the start phase and falls to 0.118 m/s at
+# T = 1.6 s. The earliest side entry from d_start = 0.31 m (ramp at 9.8 m/s^2 to 1.96 m/s: 0.2 s
+# and 0.196 m, then cruise) touches at 0.26 s, on the falsifier's knots at 0.27 or 0.40 s,
+# where the nominal speed is >= 0.213 m/s; 0.2 m/s is reached only by a contact before 0.685 s,
+# never by one aimed at the horizon's end (the search without earlier knots found 0.122 m/s).
+COSINE_EARLY = 0.2  # [m/s]
+
+
+def test_cosine_search_finds_the_early_fast_contact() -> None:
+    pr = search.Problem("window", "II-A", "cosine", "contact", SystemModel(), search.DEFAULT)
+    r = pr.run(seed=0)
+    b = r["best"]
+    assert _cosine_nominal_speed(pr.T) < 0.12 and _cosine_nominal_speed(0.685) < COSINE_EARLY
+    assert b["contact"] and b["speed_at_contact"] >= COSINE_EARLY
+    assert b["t_contact"] < 0.685
+    # re-simulated in the kernel: the reported value is the kernel's speed at the first contact
+    m, _ = pr.resimulate(r["_w"])
+    assert m["speed_at_contact"] == b["speed_at_contact"]
+    bound = bounds.contact_bound("window", pr.cfg, pr.sc, SystemModel())
+    assert b["speed_at_contact"] <= bound["v_contact_max"] + 1e-9
+
+
+def test_cosine_early_contact_needs_the_earlier_knots(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Test of the test above: aimed only at the horizon's end, the search stays below it."""
+    monkeypatch.setattr(falsify, "EARLY_KNOTS", 0)
+    r = search.Problem("window", "II-A", "cosine", "contact", SystemModel(),
+                       search.DEFAULT).run(seed=0)
+    assert r["best"]["speed_at_contact"] < COSINE_EARLY
