@@ -13,8 +13,10 @@
 # Each target fails when its result is not ok; proofs/summary.py then gates every result file.
 # "ok" means: every alarm and every goal not proved is listed, with its reason, in
 # proofs/wp/unproved.json or proofs/eva/known_alarms.json, and nothing else fails (a new alarm or
-# unproved goal, or a listed one that no longer occurs, fails). PG_PROOFS_STRICT=1 makes "ok"
-# require zero unproved goals and zero alarms. proofs/README.md says what is proved and trusted.
+# unproved goal, or a listed one that no longer occurs, fails). PG_PROOFS_STRICT=1 (the default)
+# makes "ok" require zero unproved goals and zero alarms, as the issue asks; PG_PROOFS_STRICT=0
+# accepts a listed reason (development only). proofs/README.md says what is proved and trusted.
+PG_PROOFS_STRICT ?= 1
 export PG_PROOFS_STRICT
 
 FRAMAC ?= frama-c
@@ -33,9 +35,12 @@ PG_WP_PROVERS ?= qed,cvc5,z3w
 PG_WP_COMMON := -wp -wp-rte -warn-special-float none -wp-prover $(PG_WP_PROVERS) \
   -wp-timeout $(PG_WP_TIMEOUT) -wp-par $(PG_WP_PAR) -wp-no-warn-memory-model
 PG_EVA_OPTS ?= -eva-precision 1 -eva-split-return auto -eva-warn-undefined-pointer-comparison none
+# Eva sessions at once (one per core; CI has 2): the harnesses are independent
+PG_EVA_JOBS ?= 2
+export PG_EVA_JOBS
 
-# Not yet registered in PROOF_TARGETS: a full run takes longer than the CI share (proofs/README.md,
-# "Status"). Register with: PROOF_TARGETS += proofs-eva proofs-wp
+# Eva is gated: 0 alarms, about 2.5 to 5 min on one core (proofs/README.md)
+PROOF_TARGETS += proofs-eva
 
 .PHONY: proofs-eva proofs-wp proofs-wp-real proofs-frama-clean
 
