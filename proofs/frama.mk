@@ -32,15 +32,23 @@ PG_WP_SOURCES ?= kernel/src/pg_check.c kernel/src/pg_config.c kernel/src/pg_orb.
 PG_WP_TIMEOUT ?= 5
 PG_WP_PAR ?= 2
 PG_WP_PROVERS ?= qed,cvc5,z3w
+# WP cache (committed): prover results keyed by a digest of each goal, prover and limits, so a
+# replay runs a prover only for goals that changed. replay: use it, never write it (CI);
+# update: use it and add what was run (make proofs-wp PG_WP_CACHE=update, then commit it)
+PG_WP_CACHE ?= replay
+PG_WP_CACHE_DIR ?= proofs/wp/cache
 PG_WP_COMMON := -wp -wp-rte -warn-special-float none -wp-prover $(PG_WP_PROVERS) \
-  -wp-timeout $(PG_WP_TIMEOUT) -wp-par $(PG_WP_PAR) -wp-no-warn-memory-model
+  -wp-timeout $(PG_WP_TIMEOUT) -wp-par $(PG_WP_PAR) -wp-no-warn-memory-model \
+  -wp-cache $(PG_WP_CACHE) -wp-cache-dir $(PG_WP_CACHE_DIR)
 PG_EVA_OPTS ?= -eva-precision 1 -eva-split-return auto -eva-warn-undefined-pointer-comparison none
 # Eva sessions at once (one per core; CI has 2): the harnesses are independent
 PG_EVA_JOBS ?= 2
 export PG_EVA_JOBS
 
-# Eva is gated: 0 alarms, about 2.5 to 5 min on one core (proofs/README.md)
-PROOF_TARGETS += proofs-eva
+# Both are gated: Eva (0 alarms, 2.5 to 5 min on one core) and WP replayed from the committed
+# cache (about 10 min). WP still has unproved goals (each listed with its reason in wp.json), so
+# proofs-wp fails and with it make proofs; .ci/run reports that status without hiding it.
+PROOF_TARGETS += proofs-eva proofs-wp
 
 .PHONY: proofs-eva proofs-wp proofs-wp-real proofs-frama-clean
 
@@ -51,13 +59,13 @@ proofs-eva:
 	  --eva-opts '$(PG_EVA_OPTS)'
 
 proofs-wp:
-	@mkdir -p $(PG_FC_BUILD) proofs/results
+	@mkdir -p $(PG_FC_BUILD) proofs/results $(PG_WP_CACHE_DIR)
 	@$(PY) proofs/wp/run_wp.py --frama-c $(FRAMAC) --out $(PG_FC_BUILD) --model 'Typed+float' \
 	  --result proofs/results/wp.json --cpp '$(PG_FC_CPP)' --sources $(PG_WP_SOURCES) \
 	  --wp-opts '$(PG_WP_COMMON)'
 
 proofs-wp-real:
-	@mkdir -p $(PG_FC_BUILD)
+	@mkdir -p $(PG_FC_BUILD) $(PG_WP_CACHE_DIR)
 	@$(PY) proofs/wp/run_wp.py --frama-c $(FRAMAC) --out $(PG_FC_BUILD) --model 'Typed+real' \
 	  --result $(PG_FC_BUILD)/wp-real.json --cpp '$(PG_FC_CPP)' --sources $(PG_WP_SOURCES) \
 	  --wp-opts '$(PG_WP_COMMON)'
