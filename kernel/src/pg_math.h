@@ -69,14 +69,23 @@ static inline double pg_norm2(const double a[3])
 
 /* a . b. For a == b (pg_dot3(p, p)) the same sum as pg_norm2, which computes it with the same
  * operations in the same order (so the result is bit-identical) but as squares, so that Eva
- * (non-relational) sees that it is never negative. */
+ * (non-relational) sees that it is never negative. The assertions split the proof of def per
+ * branch (proved on its own, the merged goal times out). */
 /*@ requires valid: \valid_read(a + (0 .. 2)) && \valid_read(b + (0 .. 2));
     assigns \nothing;
     ensures def: pg_same(\result, pg_l_dot3(a, b));
  */
 static inline double pg_dot3(const double a[3], const double b[3])
 {
-    return (a == b) ? pg_norm2(a) : ((a[0] * b[0]) + (a[1] * b[1]) + (a[2] * b[2]));
+    double r;
+    if (a == b) {
+        r = pg_norm2(a);
+        /*@ assert same: pg_same(r, pg_l_dot3(a, b)); */
+    } else {
+        r = (a[0] * b[0]) + (a[1] * b[1]) + (a[2] * b[2]);
+        /*@ assert other: pg_same(r, pg_l_dot3(a, b)); */
+    }
+    return r;
 }
 
 /* Squared distance |a - b|^2. */
