@@ -25,8 +25,10 @@ if [ "${#missing[@]}" -gt 0 ]; then
   if [ "$(id -u)" = "0" ]; then
     say "installing Debian packages: ${missing[*]}"
     export DEBIAN_FRONTEND=noninteractive
-    apt-get update -qq >&2
-    apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+    # wait for another apt/dpkg run (e.g. a parallel setup) instead of failing on its lock
+    apt_wait=(-o DPkg::Lock::Timeout=900)
+    apt-get "${apt_wait[@]}" update -qq >&2
+    apt-get "${apt_wait[@]}" install -y -qq --no-install-recommends "${missing[@]}" >&2
   else
     say "not root: run this, then run setup again:"
     echo "sudo apt-get install -y ${missing[*]}"
