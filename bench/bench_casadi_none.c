@@ -7,9 +7,14 @@ int pg_bench_casadi_available(void)
     return 0;
 }
 
-void pg_bench_casadi_report(const PgConfig* cfg, const PgInput* in, TimeFn time_fn)
+uint32_t pg_bench_casadi_prepare(const PgConfig* cfg, const PgInput* in, BenchItem* items)
 {
     (void)cfg;
     (void)in;
-    (void)time_fn;
+    (void)items;
+    return 0u;
+}
+
+void pg_bench_casadi_print(void)
+{
 }

@@ -1,0 +1,18 @@
+/* bench/bench_checks.h: the work pg_step does besides the laws, done with the kernel's own
+ * functions in pg_step's order (kernel/src/pg_step.c), so that the CasADi-generated laws can be
+ * timed together with exactly that work (bench_casadi_gen.c) and the work can be timed alone
+ * (bench_kernel.c). pg_input_check and pg_phase_advance_valid are the kernel's internal
+ * functions (kernel/src/pg_internal.h) that pg_step calls; the bench links the static library. */
+#ifndef PHASEGUARD_BENCH_CHECKS_H
+#define PHASEGUARD_BENCH_CHECKS_H
+
+#include "phaseguard/phaseguard.h"
+
+/* Before the laws: the fail-safe output, the NULL checks, pg_config_validate, pg_phase_check and
+ * pg_input_check, with pg_step's early returns. Returns PG_OK when the laws are to run. */
+PgStatus pg_bench_checks_before(const PgConfig* cfg, const PgInput* in, PgOutput* out);
+
+/* After the laws (out->gamma set): the phase-rate limiter and the phase, as pg_step ends. */
+void pg_bench_checks_after(const PgConfig* cfg, const PgInput* in, PgOutput* out);
+
+#endif
