@@ -16,6 +16,8 @@ typedef struct {
     double gamma_ssm;
     double gamma_rsz;
     double min_distance;
+    uint32_t near[PG_MAX_ROBOT_POINTS]; /* per robot point the keypoint nearest to it among the
+                                         * pairs whose distance was evaluated, else 0 */
     PgPair pair_io;
     PgPair pair_pw;
     PgPair pair_ssm;
@@ -195,13 +197,16 @@ typedef struct {
     const double* v;
     double speed;      /* [m/s] |v| */
     int at_rest;       /* 1 when every component of v is 0 */
-    double d_common;   /* [m] smallest distance to a keypoint of the shared SSM constants */
+    double d_common;   /* [m] smallest distance to a keypoint of the shared SSM constants, or
+                        * ssm_reach if none is closer: beyond it no pair can raise gamma_ssm */
     double limit_fast; /* [m/s] smallest SSM limit over keypoints of their own constants */
     double orb_reach;  /* [m] beyond this distance no pair beats the best orb ratio */
     double orb_for;    /* the best ratio orb_reach was computed for */
     double reach;      /* [m] beyond this distance a pair changes no distance extreme */
     double far2;       /* [m^2] beyond this squared distance a pair changes nothing */
     int seen;          /* 1 once a keypoint gave an SSM candidate */
+    double near_d;     /* [m] smallest distance evaluated */
+    uint32_t near;     /* its keypoint, else 0 */
 } PgPointScan;
 
 /* The thresholds of ps from the extremes so far: reach for the distance laws (minimum, zone,
@@ -269,6 +274,10 @@ static int pair_detail(const PgConfig* cfg, const PgInput* in, const PgKeypoints
     }
     if ((ssm_exact != 0) || (maybe_closer(n2, m, reach) != 0)) {
         const double d = sqrt(n2) - m;
+        if (d < ps->near_d) {
+            ps->near_d = d;
+            ps->near = h;
+        }
         if (d < ex->min_distance) {
             ex->min_distance = d;
             changed = 1;
@@ -294,6 +303,25 @@ static int pair_detail(const PgConfig* cfg, const PgInput* in, const PgKeypoints
     return changed;
 }
 
+/* The distance beyond which no keypoint of the shared SSM constants can raise gamma_ssm above
+ * best in [0, 1] for a robot point moving at speed > 0. A pair raises it only if its computed
+ * limit is below speed (1 - best) (1 + 4 eps); its exact limit L(d), the root of
+ * S_p(v) = v^2 / (2a) + b v + c = d, is at least V = speed (1 - best) (1 + 1e-6) + E for
+ * d >= S_p(V), and the computed limit differs from L(d) by at most 4 eps (a b + a + 700) for
+ * distances below 350 m (positions are within 100 m) plus eps L(d): E = 1e-9 (a b + a + 701)
+ * absorbs that many times over. S_p(V) has nonnegative terms (relative rounding below 5 eps),
+ * so (1 + 1e-6) S_p(V) computed is at least S_p(V). pg_ssm_speed_limit computed is monotone in
+ * the distance, so a larger distance gives a limit at least as large. */
+static double ssm_reach(const PgConfig* cfg, double speed, double best)
+{
+    const double a = cfg->ssm_deceleration;
+    const double b = cfg->ssm_reaction_time + (cfg->ssm_human_speed / a);
+    const double c =
+        (cfg->ssm_human_speed * cfg->ssm_reaction_time) + cfg->ssm_intrusion + cfg->ssm_robot_uncertainty;
+    const double v = ((speed * (1.0 - best)) * (1.0 + PG_SLACK)) + (1.0e-9 * ((a * b) + a + 701.0));
+    return (((v * v) / (2.0 * a)) + (b * v) + c) * (1.0 + PG_SLACK);
+}
+
 /* Orb ratio, distance, RSZ and the SSM candidate of robot point r over all keypoints. The loop
  * itself only measures |p|^2: a keypoint beyond far2 (and without SSM constants of its own)
  * changes nothing; the others go to pair_detail, after which the thresholds are renewed. */
@@ -312,10 +340,15 @@ static void scan_point(const PgConfig* cfg, const PgInput* in, const PgKeypoints
         ps.at_rest = 1;
     }
     ps.d_common = 1.0e9;
+    if (ps.speed > 0.0) {
+        ps.d_common = ssm_reach(cfg, ps.speed, ex->gamma_ssm);
+    }
     ps.limit_fast = 1.0e9;
     ps.orb_reach = 1.0e9;
     ps.orb_for = 0.0;
     ps.seen = 0;
+    ps.near_d = 1.0e9;
+    ps.near = 0u;
     if ((ps.speed > 0.0) && (kp->any_fast != 0u)) {
         own = 1u;
     }
@@ -330,12 +363,13 @@ static void scan_point(const PgConfig* cfg, const PgInput* in, const PgKeypoints
             }
         }
     }
+    ex->near[r] = ps.near;
     /* the largest share of the intended speed above the allowed one: the limit is monotone in
      * the distance for the shared constants, and the share is monotone in the limit */
     if ((ps.speed > 0.0) && (ps.seen != 0)) {
-        const double limit_common = (ps.d_common < 1.0e9)
-                                        ? pg_ssm_speed_limit(cfg, ps.d_common, cfg->ssm_human_speed)
-                                        : 1.0e9;
+        /* d_common <= ssm_reach: at least the limit there when no shared keypoint is closer, and
+         * then the limit decides nothing (scan_point's ssm_reach) */
+        const double limit_common = pg_ssm_speed_limit(cfg, ps.d_common, cfg->ssm_human_speed);
         const double limit = pg_min(limit_common, ps.limit_fast);
         const double g = pg_clamp(1.0 - (limit / ps.speed), 0.0, 1.0);
         if (g > ex->gamma_ssm) {
@@ -379,9 +413,19 @@ static void ssm_pair(const PgConfig* cfg, const PgInput* in, const PgKeypoints* 
     }
 }
 
+/* Fewer keypoints than this leave a seed nothing to skip that would pay for it. */
+#define PG_SEED_MIN_KEYPOINTS 8u
+
 /* Weighted proximity over all keypoints for the window of robot point r. A keypoint at distance
  * g from the samples' bounding box has every sample distance >= g, so psi <= S / (g - m) with
- * S the sum of the weights: if that cannot exceed the best psi, the keypoint is skipped. */
+ * S the sum of the weights: if that cannot exceed the best psi, the keypoint is skipped. With
+ * at least PG_SEED_MIN_KEYPOINTS keypoints, the keypoint found nearest to robot point r
+ * (ex->near[r]) is evaluated first, as a seed, and every keypoint is also tested against the
+ * seed's psi. Both tests are strict (their slack puts a skipped keypoint's psi below the psi it
+ * is tested against), so a skipped keypoint's psi is below one that some keypoint has: it is
+ * neither the largest nor tied with it, and the scan in order keeps the largest psi and the
+ * first keypoint with it, as evaluating every keypoint would. The seed never skips itself, and
+ * its psi is used again at its turn. */
 static void scan_window(const PgConfig* cfg, const PgInput* in, const PgKeypoints* kp, uint32_t r,
                         double alpha_sum, PgExtremes* ex)
 {
@@ -390,6 +434,9 @@ static void scan_window(const PgConfig* cfg, const PgInput* in, const PgKeypoint
     double hi[3];
     double quota = 0.0;
     double quota_for = -1.0;
+    double seed_psi = 0.0;
+    double seed_quota = 0.0;
+    uint32_t seed = PG_MAX_KEYPOINTS;
     uint32_t h;
     uint32_t i;
     uint32_t j;
@@ -404,29 +451,44 @@ static void scan_window(const PgConfig* cfg, const PgInput* in, const PgKeypoint
             hi[j] = pg_max(hi[j], in->window[r][i][j]);
         }
     }
+    if (kp->n >= PG_SEED_MIN_KEYPOINTS) {
+        seed = ex->near[r];
+        seed_psi = pg_window_psi(in->window[r], n_samples, in->human_pos[seed],
+                                 keypoint_margin(cfg, in, seed), cfg->alpha);
+        /* psi >= S / 350 for distances below 350 m: the floor only keeps the quotient finite */
+        seed_quota = (alpha_sum * (1.0 + (2.0 * PG_SLACK))) / pg_max(seed_psi, 1.0e-100);
+    }
     for (h = 0u; h < kp->n; ++h) {
         const double* xh = in->human_pos[h];
         const double m = keypoint_margin(cfg, in, h);
+        double g2 = 0.0;
         int skip = 0;
+        for (j = 0u; j < 3u; ++j) {
+            const double gap = pg_max(pg_max(lo[j] - xh[j], xh[j] - hi[j]), 0.0);
+            g2 += gap * gap;
+        }
         if (ex->psi > (alpha_sum * 1.0e-9)) {
-            double g2 = 0.0;
             double reach;
             /* every sample is at least quota away when psi <= S (1 + 2e-6) / quota <= best */
             if (!(quota_for >= ex->psi) || !(quota_for <= ex->psi)) {
                 quota = (alpha_sum * (1.0 + (2.0 * PG_SLACK))) / ex->psi;
                 quota_for = ex->psi;
             }
-            for (j = 0u; j < 3u; ++j) {
-                const double gap = pg_max(pg_max(lo[j] - xh[j], xh[j] - hi[j]), 0.0);
-                g2 += gap * gap;
-            }
             reach = quota + m;
             if ((reach >= PG_TINY) && ((g2 * (1.0 - (3.0 * PG_SLACK))) >= (reach * reach))) {
                 skip = 1;
             }
         }
+        /* the same test against the seed's psi (seed_quota >= PG_MIN_DISTANCE: no tiny reach) */
+        if ((seed < PG_MAX_KEYPOINTS) &&
+            ((g2 * (1.0 - (3.0 * PG_SLACK))) >= ((seed_quota + m) * (seed_quota + m)))) {
+            skip = 1;
+        }
         if (skip == 0) {
-            const double psi = pg_window_psi(in->window[r], n_samples, xh, m, cfg->alpha);
+            double psi = seed_psi;
+            if (h != seed) {
+                psi = pg_window_psi(in->window[r], n_samples, xh, m, cfg->alpha);
+            }
             if (psi > ex->psi) {
                 ex->psi = psi;
                 ex->pair_pw = pair_make(r, h);
@@ -521,6 +583,9 @@ PgStatus pg_step(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     ex.gamma_ssm = 0.0;
     ex.gamma_rsz = 0.0;
     ex.min_distance = 1.0e9;
+    for (r = 0u; r < PG_MAX_ROBOT_POINTS; ++r) {
+        ex.near[r] = 0u;
+    }
     ex.pair_io = pg_pair_none;
     ex.pair_pw = pg_pair_none;
     ex.pair_ssm = pg_pair_none;
