@@ -241,7 +241,8 @@ def reach(doc: dict[str, Any], out: Path) -> str:
 
 
 BENCH_COLS = ["R", "H", "n", "n_window_points", "pg_step_ns", "pg_step_ns_median", "floor_ns",
-              "ratio_floor", "numpy_ns", "speedup_numpy", "casadi_ns", "speedup_casadi"]
+              "ratio_floor", "numpy_ns", "speedup_numpy", "casadi_ns", "speedup_casadi",
+              "casadi_checked_ns", "speedup_casadi_checked"]
 
 
 def bench(doc: dict[str, Any], out: Path) -> str:
@@ -257,7 +258,9 @@ def bench(doc: dict[str, Any], out: Path) -> str:
     head["Panda user budget [us]"] = budget
     return ('<h2 id="bench">Benchmark</h2><p class="note">ns per pg_step (best batch and '
             "median) at sizes (robot points R, keypoints H, window intervals n, windowed points "
-            "W), against the machine's floor, the numpy reference model and CasADi-generated C. "
+            "W), against the machine's floor, the numpy reference model and CasADi-generated C "
+            "(casadi: the generated laws alone; casadi_checked: the same laws between pg_step's "
+            "own checks and limiter, the like-for-like comparison). "
             "Measurements on this machine, not a worst-case execution time bound.</p>"
             + _origin(a) + kv(head) + table(BENCH_COLS, rows, "wide")
             + "<h3>Floor and binding overhead</h3>" + kv({**data.get("floor", {}),
