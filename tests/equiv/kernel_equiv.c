@@ -279,7 +279,7 @@ int main(int argc, char** argv)
         printf("usage: kernel_equiv SEED COUNT\n");
         return 2;
     }
-    rng_state = strtoull(argv[1], NULL, 10) | 1u;
+    rng_state = (strtoull(argv[1], NULL, 10) * 2u) + 1u; /* odd, never 0; distinct seeds differ */
     count = strtoul(argv[2], NULL, 10);
     printf("kernel_equiv: seed %s, count %lu\n", argv[1], count);
     for (k = 0u; k < count; ++k) {
