@@ -113,6 +113,7 @@ static inline double pg_min(double a, double b)
 /*@ assigns \nothing;
     ensures gt: \lt_double(b, a) ==> pg_same(\result, a);
     ensures le: !\lt_double(b, a) ==> pg_same(\result, b);
+    ensures floor: \is_NaN(b) || \le_double(b, \result);
  */
 static inline double pg_max(double a, double b)
 {
@@ -143,15 +144,23 @@ static inline double pg_clamp(double x, double lo, double hi)
 /* The rising cosine blend 0.5 (1 - cos(pi t)) for t in [0, 1], clamped to [0, 1]. The callers'
  * t = (x - lo) / (hi - lo) with lo <= x < hi is in [0, 1] already (IEEE rounding is monotone), so
  * clamping t first changes no result; it lets the provers see a finite cosine argument without
- * that monotonicity argument (which they cannot do on doubles). NaN still gives 1. */
+ * that monotonicity argument (which they cannot do on doubles). NaN still gives 1.
+ * The clamped t == 1 (t >= 1 or NaN) returns 1 without calling cos: the formula gives
+ * 0.5 (1 - cos(fl(pi))) = 1 exactly there (glibc's cos(3.141592653589793) is -1.0, the double
+ * nearest to the true cosine), so the result is the same, and the proof of the NaN clause needs
+ * nothing from libm's cos contract, which bounds the cosine to [-1, 1] and no more. */
 /*@ assigns errno;
     ensures range: pg_unit(\result);
     ensures nan: \is_NaN(t) ==> pg_is_one(\result);
  */
 static inline double pg_cos_blend(double t)
 {
-    const double g = 0.5 * (1.0 - cos(PG_PI * pg_clamp(t, 0.0, 1.0)));
-    return pg_clamp(g, 0.0, 1.0);
+    const double tc = pg_clamp(t, 0.0, 1.0);
+    double g = 1.0;
+    if (tc < 1.0) {
+        g = pg_clamp(0.5 * (1.0 - cos(PG_PI * tc)), 0.0, 1.0);
+    }
+    return g;
 }
 
 #endif /* PHASEGUARD_PG_MATH_H */

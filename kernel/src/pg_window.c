@@ -6,6 +6,29 @@
 #include "pg_internal.h"
 #include "pg_math.h"
 
+/* The surface distance of window sample s from the keypoint xh, floored at contact. A function
+ * of its own so that the proof of pg_window_psi's sum sees only its floor, not the square root. */
+/*@ requires valid: \valid_read(s + (0 .. 2)) && \valid_read(xh + (0 .. 2));
+    assigns errno;
+    ensures floor: \le_double((double)PG_MIN_DISTANCE, \result);
+ */
+static double surface_distance(const double s[3], const double xh[3], double margin)
+{
+    return pg_max(sqrt(pg_dist2(s, xh)) - margin, PG_MIN_DISTANCE);
+}
+
+/* One term alpha_i / d_i of psi. A weight in [0, 1e6] (required) over d >= PG_MIN_DISTANCE is
+ * >= 0 already: the pg_max changes nothing and states it for the provers, which cannot show the
+ * sign of an IEEE quotient (cvc5 and z3 time out on w >= 0, d >= 1e-3 ==> w / d >= 0). A function
+ * of its own so that the proof of the sum sees only the sign, not the division. */
+/*@ assigns \nothing;
+    ensures nonneg: \le_double((double)0.0, \result);
+ */
+static double psi_term(double w, double d)
+{
+    return pg_max(w / d, 0.0);
+}
+
 double pg_window_psi(const double samples[][3], uint32_t n_samples, const double xh[3],
                      double margin, const double alpha[])
 {
@@ -18,8 +41,9 @@ double pg_window_psi(const double samples[][3], uint32_t n_samples, const double
         loop variant n_samples - i;
      */
     for (i = 0u; (i < n_samples) && (i < PG_MAX_SAMPLES); ++i) {
-        const double d = pg_max(sqrt(pg_dist2(samples[i], xh)) - margin, PG_MIN_DISTANCE);
-        psi += alpha[i] / d;
+        const double w = alpha[i];
+        const double d = surface_distance(samples[i], xh, margin);
+        psi += psi_term(w, d);
     }
     return psi;
 }
@@ -43,6 +67,25 @@ double pg_window_blend(double psi, double psi_in, double psi_out)
     return g;
 }
 
+/* The window's gamma for checked arguments. A function of its own (the same operations) so that
+ * the proof of pg_window_pair's behaviours does not see the divisions. */
+/*@ requires count: 2 <= n_samples <= PG_MAX_SAMPLES;
+    requires valid: \valid_read(samples + (0 .. n_samples - 1)) && \valid_read(xh + (0 .. 2)) &&
+                    \valid_read(alpha + (0 .. n_samples - 1));
+    requires ranges: pg_samples_ok(samples, n_samples) && pg_pair_ok(xh, \null, \null, margin);
+    requires weights: \forall integer i; 0 <= i < n_samples ==>
+                        pg_in(alpha[i], (double)0.0, (double)1.0e6);
+    assigns errno;
+    ensures range: pg_unit(\result);
+ */
+static double window_gamma(const double samples[][3], uint32_t n_samples, const double xh[3],
+                           double margin, const double alpha[], double alpha_sum, double r_in,
+                           double r_out)
+{
+    return pg_window_blend(pg_window_psi(samples, n_samples, xh, margin, alpha),
+                           alpha_sum / r_in, alpha_sum / r_out);
+}
+
 PgStatus pg_window_pair(const double samples[][3], uint32_t n_samples, const double xh[3],
                         double margin, const double alpha[], double r_in, double r_out,
                         double* gamma)
@@ -53,13 +96,17 @@ PgStatus pg_window_pair(const double samples[][3], uint32_t n_samples, const dou
     if (gamma == NULL) {
         return PG_ERR_NULL;
     }
-    *gamma = 1.0;
+    /* *gamma (separated from the inputs) is written once per path, after the checks: they then
+     * read the inputs as the caller passed them, which is what the behaviours talk about. Every
+     * fault gives the fail-safe 1. */
     if ((samples == NULL) || (xh == NULL) || (alpha == NULL)) {
+        *gamma = 1.0;
         return PG_ERR_NULL;
     }
     /* parameters first (this also bounds n_samples), then measurements */
     st = pg_check_window(alpha, n_samples, r_in, r_out);
     if (st != PG_OK) {
+        *gamma = 1.0;
         return st;
     }
     st = pg_check_pair_args(xh, NULL, NULL, margin);
@@ -79,9 +126,9 @@ PgStatus pg_window_pair(const double samples[][3], uint32_t n_samples, const dou
         alpha_sum += alpha[i];
     }
     if (st != PG_OK) {
+        *gamma = 1.0;
         return st;
     }
-    *gamma = pg_window_blend(pg_window_psi(samples, n_samples, xh, margin, alpha),
-                             alpha_sum / r_in, alpha_sum / r_out);
+    *gamma = window_gamma(samples, n_samples, xh, margin, alpha, alpha_sum, r_in, r_out);
     return PG_OK;
 }

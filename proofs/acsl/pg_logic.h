@@ -49,6 +49,10 @@
     \is_finite(lo) ==> \is_finite(hi) ==> pg_in_open(x, lo, hi) ==> \is_finite(x);
   lemma pg_mag_finite: \forall double x, lim;
     \is_finite(lim) ==> pg_mag(x, lim) ==> \is_finite(x);
+  // the constant gammas 0 and 1 are in [0, 1] (a hint: the provers do not always evaluate the
+  // float comparison of two constants inside a larger goal)
+  lemma pg_unit_zero: pg_unit((double)0.0);
+  lemma pg_unit_one: pg_unit((double)1.0);
   lemma pg_vec_mag_finite{L}: \forall double *v, double lim;
     \is_finite(lim) ==> pg_vec_mag(v, lim) ==> pg_vec_finite(v);
 

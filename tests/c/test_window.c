@@ -149,6 +149,9 @@ static void boundaries_and_faults(void)
     TC_CHECK(tc_same(pg_window_blend(3.0, 3.0, 3.0), 1.0), "degenerate step at");
     TC_CHECK(tc_same(pg_window_blend(nextafter(3.0, 0.0), 3.0, 3.0), 0.0), "degenerate below");
     TC_CHECK(tc_same(pg_window_blend(nan(""), 4.0, 2.0), 1.0), "NaN psi must brake");
+    /* just below psi_in, the blend argument (psi - lo) / (psi_in - lo) rounds to exactly 1
+     * ((2 - 2^-53) rounds to 2): the cosine blend's t == 1 end gives 1 */
+    TC_CHECK(tc_same(pg_window_blend(nextafter(1.0, 0.0), 1.0, -1.0), 1.0), "blend at t == 1");
     (void)tc_end();
     tc_begin("window pair: bad input -> gamma 1");
     s[2][1] = nan("");
