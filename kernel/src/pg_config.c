@@ -18,18 +18,6 @@ void pg_config_default(PgConfig* cfg)
     /* prognosis window */
     cfg->window_n = PG_DEFAULT_WINDOW_N;
     cfg->window_delta = PG_DEFAULT_WINDOW_DELTA;
-    /*@ loop invariant idx: 0 <= i <= PG_MAX_SAMPLES;
-        loop invariant zero: \forall integer j; 0 <= j < i ==> pg_is_zero(cfg->alpha[j]);
-        loop assigns i, cfg->alpha[0 .. PG_MAX_SAMPLES - 1];
-        loop variant PG_MAX_SAMPLES - i;
-     */
-    for (i = 0u; i < PG_MAX_SAMPLES; ++i) {
-        cfg->alpha[i] = 0.0;
-    }
-    cfg->alpha[0] = PG_DEFAULT_ALPHA_0;
-    cfg->alpha[1] = PG_DEFAULT_ALPHA_1;
-    cfg->alpha[2] = PG_DEFAULT_ALPHA_2;
-    cfg->alpha[3] = PG_DEFAULT_ALPHA_3;
     cfg->r_in_h = PG_DEFAULT_R_IN_H;
     cfg->r_out_h = PG_DEFAULT_R_OUT_H;
     /* fusion */
@@ -56,6 +44,20 @@ void pg_config_default(PgConfig* cfg)
     cfg->phase_acc_max = PG_DEFAULT_PHASE_ACC_MAX;
     cfg->phase_jerk_max = PG_DEFAULT_PHASE_JERK_MAX;
     cfg->phase_mode = PG_PHASE_CLAMP;
+    /* prognosis window weights, last: the default ones, then the zero tail, whose loop
+     * invariant is then the postcondition (the same stores as zeroing all first) */
+    cfg->alpha[0] = PG_DEFAULT_ALPHA_0;
+    cfg->alpha[1] = PG_DEFAULT_ALPHA_1;
+    cfg->alpha[2] = PG_DEFAULT_ALPHA_2;
+    cfg->alpha[3] = PG_DEFAULT_ALPHA_3;
+    /*@ loop invariant idx: 4 <= i <= PG_MAX_SAMPLES;
+        loop invariant zero: \forall integer j; 4 <= j < i ==> pg_is_zero(cfg->alpha[j]);
+        loop assigns i, cfg->alpha[4 .. PG_MAX_SAMPLES - 1];
+        loop variant PG_MAX_SAMPLES - i;
+     */
+    for (i = 4u; i < PG_MAX_SAMPLES; ++i) {
+        cfg->alpha[i] = 0.0;
+    }
 }
 
 /* True when lo <= x <= hi (false for NaN). */
