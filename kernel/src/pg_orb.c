@@ -71,7 +71,10 @@ double pg_orb_shaped(double u, double kappa_in, double kappa_out)
         loop variant PG_ORB_FIXED_POINT_STEPS - k;
      */
     for (k = 0u; k < PG_ORB_FIXED_POINT_STEPS; ++k) {
-        const double mid = 0.5 * (lo + hi);
+        /* the midpoint of two doubles in [0, 1] lies between them (rounding is monotone): the
+         * clamp changes nothing and states it for the provers */
+        const double mid = pg_clamp(0.5 * (lo + hi), lo, hi);
+        /*@ assert mid: pg_unit(mid) && \le_double(lo, mid) && \le_double(mid, hi); */
         if ((mid - pg_orb_blend((1.0 - mid) * u, kappa_in, kappa_out)) >= 0.0) {
             hi = mid;
         } else {
@@ -89,20 +92,27 @@ PgStatus pg_orb_pair(const double x[3], const double v[3], const double xh[3], d
     if (gamma == NULL) {
         return PG_ERR_NULL;
     }
-    *gamma = 1.0;
+    /* *gamma (separated from the inputs) is written once per path, after the checks: they then
+     * read the inputs as the caller passed them, which is what the behaviours talk about. Every
+     * fault gives the fail-safe 1. */
     if ((x == NULL) || (v == NULL) || (xh == NULL)) {
+        *gamma = 1.0;
         return PG_ERR_NULL;
     }
     /* parameters first, then measurements */
     st = pg_check_kappa(kappa_in, kappa_out);
     if (st != PG_OK) {
+        *gamma = 1.0;
         return st;
     }
     if (((int)source < 0) || ((int)source >= (int)PG_ORB_SOURCE_COUNT)) {
+        *gamma = 1.0;
         return PG_ERR_CFG_ORB_SOURCE;
     }
     st = pg_check_pair_args(x, xh, v, margin);
+    /*@ assert checked: st == PG_OK ==> pg_pair_finite(x, xh, v, margin); */
     if (st != PG_OK) {
+        *gamma = 1.0;
         return st;
     }
     u = pg_orb_ratio(x, v, xh, margin);
