@@ -37,8 +37,14 @@ PG_WP_PROVERS ?= qed,cvc5,z3w
 # update: use it and add what was run (make proofs-wp PG_WP_CACHE=update, then commit it)
 PG_WP_CACHE ?= replay
 PG_WP_CACHE_DIR ?= proofs/wp/cache
+# longer prover times for a few functions whose goals need them (cvc5 answers "unknown" when its
+# per-check limit runs out): the IEEE quotients of fuse_weight and rate_used, proved in 9 to 20 s;
+# the mean of two weights; pg_window_pair's loop invariants and one assertion of
+# pg_phase_advance_valid (3 to 10 s). The replay from the cache is not slower.
+PG_WP_FCT_TIMEOUT ?= fuse_weight:30,rate_used:30,fuse_mean:20,pg_window_pair:20,pg_phase_advance_valid:20,pg_orb_blend:20,pg_orb_shaped:20,pg_window_blend:20
 PG_WP_COMMON := -wp -wp-rte -warn-special-float none -wp-prover $(PG_WP_PROVERS) \
-  -wp-timeout $(PG_WP_TIMEOUT) -wp-par $(PG_WP_PAR) -wp-no-warn-memory-model \
+  -wp-timeout $(PG_WP_TIMEOUT) -wp-fct-timeout $(PG_WP_FCT_TIMEOUT) -wp-par $(PG_WP_PAR) \
+  -wp-no-warn-memory-model \
   -wp-cache $(PG_WP_CACHE) -wp-cache-dir $(PG_WP_CACHE_DIR)
 PG_EVA_OPTS ?= -eva-precision 1 -eva-split-return auto -eva-warn-undefined-pointer-comparison none
 # Eva sessions at once (one per core; CI has 2): the harnesses are independent
@@ -46,7 +52,7 @@ PG_EVA_JOBS ?= 2
 export PG_EVA_JOBS
 
 # Both are gated: Eva (0 alarms, 2.5 to 5 min on one core) and WP replayed from the committed
-# cache (about 10 min). WP still has unproved goals (each listed with its reason in wp.json), so
+# cache (about 15 min). WP still has unproved goals (each listed with its reason in wp.json), so
 # proofs-wp fails and with it make proofs; .ci/run reports that status without hiding it.
 PROOF_TARGETS += proofs-eva proofs-wp
 
