@@ -186,7 +186,8 @@ def orb_cases(rng: np.random.Generator) -> list[Case]:
         orb_case("orb_tiny_speed", z, [1e-12, 0, 0], [1e-3, 0, 0], 0.0, 0.5, 1.5),
         orb_case("orb_far", [-100.0, -100.0, -100.0], [1, 1, 1], [100.0, 100.0, 100.0], 0.0,
                  0.5, 1.5),
-        orb_case("orb_tiny_kappa", z, ex, [0.5, 0, 0], 0.0, 1e-9, 1e-8),
+        orb_case("orb_tiny_kappa", z, ex, [0.5, 0, 0], 0.0, ref.KAPPA_MIN, 1e-2),
+        orb_case("orb_contact_smallest_kappa", z, ex, z, 0.0, ref.KAPPA_MIN, 1000.0),
         orb_case("orb_huge_kappa", z, [1e-3, 0, 0], [100.0, 0, 0], 0.0, 999.0, 1000.0),
         orb_case("orb_shaped_large_u", z, [100.0, 0, 0], [1e-3, 0, 0], 0.0, 0.5, 1.5),
     ]
@@ -210,6 +211,8 @@ def orb_cases(rng: np.random.Generator) -> list[Case]:
         orb_case("orb_bad_kappa_in_nan_before_x", [NAN, 0, 0], ex, [1, 0, 0], 0.0, NAN, 1.5),
         orb_case("orb_bad_kappa_out_below_in", z, ex, [1, 0, 0], 0.0, 0.5, 0.4),
         orb_case("orb_bad_kappa_too_large", z, ex, [1, 0, 0], 0.0, 0.5, 1001.0),
+        orb_case("orb_bad_kappa_in_below_min", z, ex, z, 0.0, 1e-10, 1000.0),
+        orb_case("orb_bad_kappa_out_below_min", z, ex, z, 0.0, ref.KAPPA_MIN, 0.999e-3),
     ]
     # random pairs around the orb
     for i in range(240):
@@ -888,7 +891,7 @@ def config_cases() -> list[Case]:
 
     add("default", d)
     floats = {
-        "kappa_in": [0.0, -0.1, 1e-300, 1000.0, 1000.5, NAN, INF],
+        "kappa_in": [0.0, -0.1, 1e-300, 1000.0, 1000.5, NAN, INF, 1e-3, 0.999e-3],
         "kappa_out": [0.4, 0.5, 1000.0, 1001.0, NAN],
         "window_delta": [-0.1, 0.0, 1.0, 1.01, NAN],
         "r_in_h": [0.0, 0.5e-6, 1e-6, 0.15, 100.0, NAN],

@@ -55,6 +55,7 @@ __all__ = [
 # ---- constants (docs/semantics.md "Notation", pg_defaults.h) --------------------------------
 MIN_DISTANCE = 1.0e-6      # [m] distances below this count as contact
 ORB_RATIO_MAX = 1.0e9      # [1/s] orb ratio of a contact
+KAPPA_MIN = 1.0e-3         # [s] smallest kappa_in, kappa_out (0.5 / KAPPA_MIN < ORB_RATIO_MAX)
 NO_DISTANCE = 1.0e9        # [m] min_distance reported when there is no keypoint
 LIMIT_POSITION = 100.0     # [m] |coordinate| of any position
 LIMIT_SPEED = 100.0        # [m/s] |component| of any velocity
@@ -458,9 +459,9 @@ def config_validate(cfg: Config) -> str:
     rsz_radius in [0, 100] m and rsz_speed_factor in [0, 1]; ssm_floor other than 0/1 is
     PG_ERR_CFG_LAW.
     """
-    if not _in_range(cfg.kappa_in, 0.0, 1e3, lo_open=True):
+    if not _in_range(cfg.kappa_in, KAPPA_MIN, 1e3):
         return "PG_ERR_CFG_KAPPA_IN"
-    if not _in_range(cfg.kappa_out, 0.0, 1e3, lo_open=True) or cfg.kappa_out < cfg.kappa_in:
+    if not _in_range(cfg.kappa_out, KAPPA_MIN, 1e3) or cfg.kappa_out < cfg.kappa_in:
         return "PG_ERR_CFG_KAPPA_OUT"
     if cfg.orb_source not in ORB_SOURCES:
         return "PG_ERR_CFG_ORB_SOURCE"

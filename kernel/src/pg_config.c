@@ -90,12 +90,32 @@ static int enum_ok(int e, int count)
     return ((e >= 0) && (e < count)) ? 1 : 0;
 }
 
+/* True when the orb's thresholds are ordered as the law needs them: lo = 0.5/kappa_out <=
+ * hi = 0.5/kappa_in <= PG_ORB_RATIO_MAX (a contact's ratio). For validated kappas,
+ * PG_KAPPA_MIN <= kappa_in <= kappa_out, this always holds (IEEE division is correctly rounded,
+ * hence monotone, and 0.5 / PG_KAPPA_MIN = 500): it is checked rather than assumed so that the
+ * proofs of the orb (inner, outer and contact clauses) need no rounding-monotonicity lemma, which
+ * cvc5 and z3 do not decide on doubles. Defensive: never false after the range checks. */
+/*@ requires ranges: pg_in(kappa_in, (double)PG_KAPPA_MIN, (double)1.0e3) &&
+                     pg_in(kappa_out, (double)PG_KAPPA_MIN, (double)1.0e3);
+    assigns \nothing;
+    ensures flag: \result == 0 || \result == 1;
+    ensures def: \result == 1 <==> pg_orb_thresholds_ok(kappa_in, kappa_out);
+ */
+static int orb_thresholds_ok(double kappa_in, double kappa_out)
+{
+    const double hi = 0.5 / kappa_in;
+    return (((0.5 / kappa_out) <= hi) && (hi <= PG_ORB_RATIO_MAX)) ? 1 : 0;
+}
+
 PgStatus pg_check_kappa(double kappa_in, double kappa_out)
 {
     PgStatus st = PG_OK;
-    if (in_range_open(kappa_in, 0.0, 1.0e3) == 0) {
+    if (in_range(kappa_in, PG_KAPPA_MIN, 1.0e3) == 0) {
         st = PG_ERR_CFG_KAPPA_IN;
-    } else if ((in_range_open(kappa_out, 0.0, 1.0e3) == 0) || (kappa_out < kappa_in)) {
+    } else if ((in_range(kappa_out, PG_KAPPA_MIN, 1.0e3) == 0) || (kappa_out < kappa_in)) {
+        st = PG_ERR_CFG_KAPPA_OUT;
+    } else if (orb_thresholds_ok(kappa_in, kappa_out) == 0) {
         st = PG_ERR_CFG_KAPPA_OUT;
     } else {
         st = PG_OK;

@@ -9,17 +9,25 @@
 double pg_orb_ratio(const double x[3], const double v[3], const double xh[3], double margin)
 {
     const double p[3] = {xh[0] - x[0], xh[1] - x[1], xh[2] - x[2]};
-    const double norm_p = sqrt(pg_norm2(p));
+    /* |p|^2 by the same operations as the components above */
+    const double n2 = pg_dist2(xh, x);
+    /* positions within PG_LIMIT_POSITION are at most 200 sqrt(3) < 1e3 apart: the clamp changes
+     * nothing and states a finite, non-negative |p| for the provers */
+    const double norm_p = pg_clamp(sqrt(n2), 0.0, 1.0e3);
     double u = 0.0;
-    /* keypoint on the robot point: direction unknown, any motion counts as approach */
-    if (norm_p < PG_MIN_DISTANCE) {
+    /* keypoint on the robot point: direction unknown, any motion counts as approach (n2 == 0
+     * gives norm_p == 0 anyway; tested first so that the contact proof needs no sqrt(0) = 0) */
+    if ((n2 <= 0.0) || (norm_p < PG_MIN_DISTANCE)) {
         u = (pg_norm2(v) > 0.0) ? PG_ORB_RATIO_MAX : 0.0;
     } else {
-        /* speed toward the keypoint, then over the surface distance */
-        const double approach = pg_dot3(v, p) / norm_p;
+        /* speed toward the keypoint, then over the surface distance. |v.p| / |p| <= |v| <=
+         * 100 sqrt(3) and |approach| / |p| <= 1.8e8 for |p| >= PG_MIN_DISTANCE: these clamps
+         * change nothing either (signed zeros included) and state finite quotients of known
+         * sign, which the provers cannot derive for IEEE division */
+        const double approach = pg_clamp(pg_dot3(v, p) / norm_p, -1.0e3, 1.0e3);
         const double d = norm_p - margin;
         if (approach <= 0.0) {
-            u = approach / norm_p;
+            u = pg_clamp(approach / norm_p, -1.0e10, 0.0);
         } else if (d < PG_MIN_DISTANCE) {
             u = PG_ORB_RATIO_MAX;
         } else {
@@ -34,23 +42,22 @@ double pg_orb_ratio(const double x[3], const double v[3], const double xh[3], do
 
 double pg_orb_blend(double u, double kappa_in, double kappa_out)
 {
+    /* validated kappas order the thresholds, lo <= hi (pg_check_kappa checks it) */
     const double hi = 0.5 / kappa_in;
-    /* kappa_in <= kappa_out gives 0.5/kappa_out <= hi (rounding is monotone): the pg_min changes
-     * nothing and states lo <= hi for the provers */
-    const double lo = pg_min(0.5 / kappa_out, hi);
-    double g = 0.0;
-    /* outside the outer sphere, between the spheres, inside the inner sphere; NaN brakes */
-    if (u < lo) {
+    const double lo = 0.5 / kappa_out;
+    double g = 1.0;
+    /* inside the inner sphere, outside the outer sphere, between the spheres */
+    if (u >= hi) {
+        g = 1.0;
+    } else if (u < lo) {
         g = 0.0;
-    } else if (u < hi) {
-        /* here lo <= u < hi, so hi - lo > 0; and lo >= 0.5/1e3 > 2^-11, so two different such
+    } else {
+        /* lo <= u < hi, so hi - lo > 0; and lo >= 0.5/1e3 > 2^-11, so two different such
          * doubles are at least 2^-63 apart: the guard is always true for a validated kappa (it
-         * gives Eva a lower bound on the divisor) and brakes otherwise */
+         * gives Eva a lower bound on the divisor) and brakes otherwise. A NaN u (it fails every
+         * comparison) gives a NaN argument, for which pg_cos_blend returns 1. */
         const double width = hi - lo;
         g = (width >= PG_ORB_WIDTH_MIN) ? pg_cos_blend((u - lo) / width) : 1.0;
-    } else {
-        /* u >= hi, or NaN (fails both comparisons) */
-        g = 1.0;
     }
     return g;
 }
@@ -116,6 +123,9 @@ PgStatus pg_orb_pair(const double x[3], const double v[3], const double xh[3], d
         return st;
     }
     u = pg_orb_ratio(x, v, xh, margin);
+    /* a contact's ratio is at or above the inner threshold (pg_kappa_ok bounds it) */
+    /*@ assert inner: pg_same(u, (double)PG_ORB_RATIO_MAX) ==>
+                      \le_double(\div_double((double)0.5, kappa_in), u); */
     *gamma = (source == PG_ORB_SHAPED) ? pg_orb_shaped(u, kappa_in, kappa_out)
                                        : pg_orb_blend(u, kappa_in, kappa_out);
     return PG_OK;

@@ -70,9 +70,15 @@
 
 /*@
   // ---- configuration: exactly the ranges pg_config_validate() states --------------------------
+  // the orb's thresholds lo = 0.5/kout <= hi = 0.5/kin <= PG_ORB_RATIO_MAX, as computed
+  predicate pg_orb_thresholds_ok(double kin, double kout) =
+    \le_double(\div_double((double)0.5, kout), \div_double((double)0.5, kin)) &&
+    \le_double(\div_double((double)0.5, kin), (double)PG_ORB_RATIO_MAX);
+
   predicate pg_kappa_ok(double kin, double kout) =
-    pg_in_open(kin, (double)0.0, (double)1.0e3) && pg_in_open(kout, (double)0.0, (double)1.0e3) &&
-    \le_double(kin, kout);
+    pg_in(kin, (double)PG_KAPPA_MIN, (double)1.0e3) &&
+    pg_in(kout, (double)PG_KAPPA_MIN, (double)1.0e3) && \le_double(kin, kout) &&
+    pg_orb_thresholds_ok(kin, kout);
 
   // some weight alpha_i, i < n, is positive
   predicate pg_alpha_some(double *alpha, integer n) =

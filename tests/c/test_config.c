@@ -85,6 +85,7 @@ static void each_parameter(void)
 {
     static const TcParam params[] = {
         TC_PARAM(kappa_in, 0.0, PG_ERR_CFG_KAPPA_IN),
+        TC_PARAM(kappa_in, 9.99e-4, PG_ERR_CFG_KAPPA_IN),
         TC_PARAM(kappa_out, 0.1, PG_ERR_CFG_KAPPA_OUT),
         TC_PARAM(window_delta, 1.5, PG_ERR_CFG_WINDOW_DELTA),
         TC_PARAM(r_in_h, 0.0, PG_ERR_CFG_R_IN),

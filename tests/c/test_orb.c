@@ -188,6 +188,32 @@ static void bad_arguments(void)
                      PG_ERR_CFG_KAPPA_OUT && tc_same(g, 1.0), "kappa_out below kappa_in");
     }
     (void)tc_end();
+    /* a contact is inside the inner sphere for every valid kappa: at kappa_in 1e-10 (accepted
+     * before PG_KAPPA_MIN) it gave PG_OK with gamma 0.0955 */
+    tc_begin("orb pair: smallest kappa_in, contact and below the bound");
+    {
+        const double at[3] = {0.3, -0.2, 0.5};
+        const double moving[3] = {1.0, 0.0, 0.0};
+        const double tiny[] = {1.0e-10, 5.0e-10, nextafter(PG_KAPPA_MIN, 0.0), 0.0, -PG_KAPPA_MIN};
+        uint32_t i;
+        for (i = 0u; i < 2u; ++i) {
+            const PgOrbSource src = (i == 0u) ? PG_ORB_NOMINAL : PG_ORB_SHAPED;
+            double g = 0.0;
+            const PgStatus st = pg_orb_pair(at, moving, at, 0.0, PG_KAPPA_MIN, 1.0e3, src, &g);
+            TC_CHECK(st == PG_OK && ((src == PG_ORB_SHAPED) ? (g > 0.99) : tc_same(g, 1.0)),
+                     "contact at kappa_in = PG_KAPPA_MIN: %s, gamma %.17g", pg_status_str(st), g);
+        }
+        for (i = 0u; i < (uint32_t)(sizeof tiny / sizeof tiny[0]); ++i) {
+            double g = 0.0;
+            TC_CHECK(pg_orb_pair(at, moving, at, 0.0, tiny[i], 1.0e3, PG_ORB_NOMINAL, &g) ==
+                         PG_ERR_CFG_KAPPA_IN && tc_same(g, 1.0), "kappa_in %g accepted", tiny[i]);
+            g = 0.0;
+            TC_CHECK(pg_orb_pair(at, moving, at, 0.0, PG_KAPPA_MIN, tiny[i], PG_ORB_NOMINAL, &g) ==
+                         PG_ERR_CFG_KAPPA_OUT && tc_same(g, 1.0), "kappa_out %g accepted",
+                     tiny[i]);
+        }
+    }
+    (void)tc_end();
 }
 
 int main(int argc, char** argv)

@@ -183,6 +183,7 @@ def check_count_faults(impl) -> None:
 
 # (field, bad value, status): one parameter out of its range at a time
 BAD_CONFIG = [("kappa_in", 0.0, "KAPPA_IN"), ("kappa_in", math.nan, "KAPPA_IN"),
+              ("kappa_in", 5e-4, "KAPPA_IN"),
               ("kappa_out", -1.0, "KAPPA_OUT"), ("orb_source", 2, "ORB_SOURCE"),
               ("window_n", 0, "WINDOW_N"), ("window_n", 65, "WINDOW_N"),
               ("window_delta", 1.5, "WINDOW_DELTA"), ("r_in_h", 0.0, "R_IN"),

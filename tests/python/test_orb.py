@@ -9,9 +9,13 @@ Invariants:
 - monotonicity: moving a keypoint closer to the robot point along any fixed direction never
   lowers gamma_io (nominal and shaped);
 - a robot at rest (v = 0) gives gamma_io = 0, wherever the keypoints are, pair and pg_step;
+- contact: a keypoint on a moving robot point, or within its margin of it and approached, gives
+  the nominal gamma_io = 1 for every valid kappa pair, from kappa_in = PG_KAPPA_MIN (1e-3 s) up
+  to 1e3 s;
 - the shaped gamma solves gamma = blend((1 - gamma) u) to the bisection's 2^-64: the equation's
   left minus right side is >= 0 at gamma and < 0 just below it; 0 when blend(u) = 0.
-Broken variants: PrintedOrb (Eq. (7) as printed), ContactDropsOrb, ContactBeforeDirection,
+Broken variants: PrintedOrb (Eq. (7) as printed), ContactDropsOrb (also caught by contact),
+ContactBeforeDirection,
 RelativeVelocityOrb, ShapedFewSteps.
 Random: Hypothesis (PG_TEST_SEED, PG_TEST_COUNT, profile; see conftest.py).
 """
@@ -93,6 +97,25 @@ def check_orb_rest(impl) -> None:
     prop()
 
 
+def check_orb_contact(impl) -> None:
+    @prop_settings(impl)
+    @given(x=vec3(), v=vec3(1.0).filter(lambda a: float(a @ a) > 1e-12),
+           log_k=st.tuples(finite(-3.0, 3.0), finite(-3.0, 3.0)), margin=finite(0.0, 0.3),
+           depth=finite(0.0, 0.999), on_point=st.booleans(), data=st.data())
+    def prop(x, v, log_k, margin, depth, on_point, data):
+        k_in, k_out = sorted(10.0 ** np.asarray(log_k))
+        x = np.asarray(x, float)
+        v = np.asarray(v, float)
+        # on the robot point, or inside the margin in a direction the point moves toward
+        dp = np.zeros(3) if on_point else _approach(v / np.linalg.norm(v), data)
+        xh = x + depth * margin * dp
+        gamma, status = impl.orb(x, v, xh, float(k_in), float(k_out), margin, "nominal")
+        assert status == Status.PG_OK, status.name
+        assert gamma == 1.0, f"contact at kappa ({k_in:.3g}, {k_out:.3g}): gamma_io = {gamma}"
+
+    prop()
+
+
 def check_step_rest(impl) -> None:
     @prop_settings(impl)
     @given(n_robot=st.integers(1, 4), humans=st.lists(vec3(0.5), min_size=1, max_size=6),
@@ -159,6 +182,14 @@ def test_orb_rest_kernel():
 
 def test_orb_rest_catches_contact_before_direction():
     caught(check_orb_rest, broken.ContactBeforeDirection())
+
+
+def test_orb_contact_kernel():
+    holds(check_orb_contact, KERNEL)
+
+
+def test_orb_contact_catches_contact_gives_zero():
+    caught(check_orb_contact, broken.ContactDropsOrb())
 
 
 def test_step_rest_kernel():

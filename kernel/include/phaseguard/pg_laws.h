@@ -97,8 +97,9 @@ double pg_orb_shaped(double u, double kappa_in, double kappa_out);
       assumes pg_pair_ok(x, xh, v, margin);
       ensures status: \result == PG_OK;
       ensures range: pg_unit(*gamma);
-      ensures contact: (source == PG_ORB_NOMINAL && \eq_double(pg_l_dist2(xh, x), (double)0.0) &&
-                        \lt_double((double)0.0, pg_l_dot3(v, v))) ==> pg_is_one(*gamma);
+      ensures contact: (source == PG_ORB_NOMINAL &&
+                        \old(\eq_double(pg_l_dist2(xh, x), (double)0.0) &&
+                             \lt_double((double)0.0, pg_l_dot3(v, v)))) ==> pg_is_one(*gamma);
     complete behaviors;
     disjoint behaviors;
  */

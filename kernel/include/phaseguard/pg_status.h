@@ -12,8 +12,8 @@ typedef enum {
     PG_OK = 0,
     PG_ERR_NULL,            /* a required pointer is NULL */
     /* configuration (pg_config_validate and the single-pair laws) */
-    PG_ERR_CFG_KAPPA_IN,    /* kappa_in not finite or not in (0, 1e3] s */
-    PG_ERR_CFG_KAPPA_OUT,   /* kappa_out not finite, not in (0, 1e3] s, or below kappa_in */
+    PG_ERR_CFG_KAPPA_IN,    /* kappa_in not finite or not in [PG_KAPPA_MIN, 1e3] s */
+    PG_ERR_CFG_KAPPA_OUT,   /* kappa_out not finite, not in [PG_KAPPA_MIN, 1e3] s, or < kappa_in */
     PG_ERR_CFG_ORB_SOURCE,  /* orb_source not a PgOrbSource */
     PG_ERR_CFG_WINDOW_N,    /* window_n not in [1, PG_MAX_WINDOW] */
     PG_ERR_CFG_WINDOW_DELTA,/* window_delta not in [0, 1] */

@@ -46,8 +46,10 @@ typedef enum {
  * pg_config_validate(): pg_step() rejects a configuration that does not validate. */
 typedef struct {
     /* Impulse Orb, Eq. (5)-(7) */
-    double kappa_in;              /* [s] inner-sphere radius per unit intended speed */
-    double kappa_out;             /* [s] outer-sphere radius per unit intended speed */
+    double kappa_in;              /* [s] inner-sphere radius per unit intended speed, in
+                                   * [PG_KAPPA_MIN, 1e3] */
+    double kappa_out;             /* [s] outer-sphere radius per unit intended speed, in
+                                   * [kappa_in, 1e3] */
     PgOrbSource orb_source;       /* which velocity sizes the orb */
     /* Prognosis Window, Eq. (8)-(13) */
     uint32_t window_n;            /* [-] number of window intervals n (n + 1 samples) */
