@@ -1,8 +1,8 @@
-/* bench/bench_checks.h: the work pg_step does besides the laws, done with the kernel's own
- * functions in pg_step's order (kernel/src/pg_step.c), so that the CasADi-generated laws can be
+/* bench/bench_checks.h: the work pg_step does besides the laws, done by the very kernel
+ * functions pg_step calls (kernel/src/pg_step_checks.c), so that the CasADi-generated laws can be
  * timed together with exactly that work (bench_casadi_gen.c) and the work can be timed alone
- * (bench_kernel.c). pg_input_check and pg_phase_advance_valid are the kernel's internal
- * functions (kernel/src/pg_internal.h) that pg_step calls; the bench links the static library. */
+ * (bench_kernel.c). They are the kernel's internal functions (kernel/src/pg_internal.h); the
+ * bench links the static library. */
 #ifndef PHASEGUARD_BENCH_CHECKS_H
 #define PHASEGUARD_BENCH_CHECKS_H
 

@@ -115,4 +115,15 @@ PgPhase pg_phase_advance_valid(const PgConfig* cfg, const PgPhase* state, double
 /* Checks counts and every measurement of *in against cfg (valid); records faults in *out. */
 void pg_input_check(const PgConfig* cfg, const PgInput* in, PgOutput* out);
 
+/* pg_step before the laws (pg_step_checks.c): writes the fail-safe output, then checks NULL
+ * pointers, the configuration, the phase state and the input, in that order, with pg_step's
+ * early returns (docs/semantics.md section 6). PG_OK when the laws are to run; else the fault's
+ * status, with *out complete (the fail-safe output and, where the limiter can run, the braking
+ * phase). */
+PgStatus pg_step_checks(const PgConfig* cfg, const PgInput* in, PgOutput* out);
+
+/* pg_step after the laws (out->gamma set, everything checked): the target rate, the limited
+ * phase advance and Omega*. */
+void pg_step_advance(const PgConfig* cfg, const PgInput* in, PgOutput* out);
+
 #endif /* PHASEGUARD_PG_INTERNAL_H */

@@ -24,46 +24,12 @@ typedef struct {
     PgPair pair_rsz;
 } PgExtremes;
 
-static const PgPair pg_pair_none = {-1, -1};
-
-void pg_input_clear(PgInput* in)
-{
-    static const PgInput zero = {0u};
-    if (in != NULL) {
-        *in = zero;
-    }
-}
-
 static PgPair pair_make(uint32_t robot, uint32_t human)
 {
     PgPair p;
     p.robot = (int32_t)robot;
     p.human = (int32_t)human;
     return p;
-}
-
-static void output_failsafe(PgOutput* out)
-{
-    out->status = PG_OK;
-    out->faults = 0u;
-    out->bad_field = 0u;
-    out->bad_index = -1;
-    out->gamma_io = 1.0;
-    out->gamma_pw = 1.0;
-    out->gamma_ssm = 1.0;
-    out->gamma_rsz = 1.0;
-    out->gamma_fused = 1.0;
-    out->gamma = 1.0;
-    out->orb_ratio = 0.0;
-    out->psi = 0.0;
-    out->min_distance = 0.0;
-    out->omega_target = 0.0;
-    out->omega_star = 0.0;
-    out->phase = pg_phase_make(0.0, 0.0);
-    out->pair_io = pg_pair_none;
-    out->pair_pw = pg_pair_none;
-    out->pair_ssm = pg_pair_none;
-    out->pair_rsz = pg_pair_none;
 }
 
 /* ---- the scan over pairs ---------------------------------------------------------------------
@@ -543,33 +509,11 @@ PgStatus pg_step(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     PgKeypoints kp;
     PgSsmBest sb;
     double alpha_sum = 0.0;
+    const PgPair none = {-1, -1};
     uint32_t r;
-    if (out == NULL) {
-        return PG_ERR_NULL;
-    }
-    output_failsafe(out);
-    if ((cfg == NULL) || (in == NULL)) {
-        pg_fault_record(out, PG_FAULT_NULL, -1, PG_ERR_NULL);
-        return out->status;
-    }
-    /* configuration, then phase state: without them the limiter cannot run, so stop at once */
-    st = pg_config_validate(cfg);
+    st = pg_step_checks(cfg, in, out);
     if (st != PG_OK) {
-        pg_fault_record(out, PG_FAULT_CONFIG, -1, st);
-        out->phase = pg_phase_make(in->phase.phi, 0.0);
-        return out->status;
-    }
-    if (pg_phase_check(cfg, &in->phase) != PG_OK) {
-        pg_fault_record(out, PG_FAULT_PHASE, -1, PG_ERR_PHASE_STATE);
-        out->phase = pg_phase_make(in->phase.phi, 0.0);
-        return out->status;
-    }
-    /* measurements: a fault brakes through the limiter with gamma = 1 */
-    pg_input_check(cfg, in, out);
-    if (out->status != PG_OK) {
-        out->phase = pg_phase_advance_valid(cfg, &in->phase, 0.0);
-        out->omega_star = out->phase.omega;
-        return out->status;
+        return st;
     }
     /* every law over every pair */
     for (r = 0u; r <= cfg->window_n; ++r) {
@@ -586,10 +530,10 @@ PgStatus pg_step(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     for (r = 0u; r < PG_MAX_ROBOT_POINTS; ++r) {
         ex.near[r] = 0u;
     }
-    ex.pair_io = pg_pair_none;
-    ex.pair_pw = pg_pair_none;
-    ex.pair_ssm = pg_pair_none;
-    ex.pair_rsz = pg_pair_none;
+    ex.pair_io = none;
+    ex.pair_pw = none;
+    ex.pair_ssm = none;
+    ex.pair_rsz = none;
     keypoints_prepare(cfg, in, &kp);
     sb.robot = -1;
     sb.d_common = 1.0e9;
@@ -606,8 +550,6 @@ PgStatus pg_step(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     }
     evaluate(cfg, &ex, out);
     /* phase progress with the limited rate */
-    out->omega_target = (1.0 - out->gamma) * cfg->omega;
-    out->phase = pg_phase_advance_valid(cfg, &in->phase, out->omega_target);
-    out->omega_star = out->phase.omega;
+    pg_step_advance(cfg, in, out);
     return PG_OK;
 }
