@@ -4,7 +4,9 @@ One Frama-C session over the given sources proves every contract, loop annotatio
 and lemma that WP can see. The result lists, per function, the goals proved over the goals
 generated, the provers that proved them and the summed prover time; every goal that is not
 proved is listed by name with the reason recorded for it in proofs/wp/unproved.json (a goal
-without a recorded reason says so). "ok" is true only when every goal is proved.
+without a recorded reason says so), and so is every public function whose prototype carries an
+ACSL contract but whose definition is not in the sources ("not_in_run": its contract is stated,
+not proved). "ok" is true only when every goal is proved and no public contract is left out.
 
 Usage (from proofs/frama.mk):
   run_wp.py --frama-c frama-c --out build/frama --model Typed+float --result proofs/results/wp.json
@@ -41,6 +43,17 @@ def seconds(rest: str) -> float:
         unit = m.group(2)
         found = value / 1000.0 if unit == "ms" else (value * 60.0 if unit == "'" else value)
     return found
+
+
+CONTRACT_RE = re.compile(r"/\*@(?:(?!\*/).)*?\*/\s*[A-Za-z_][\w \*]*?\b(pg_\w+)\s*\(", re.S)
+
+
+def contracted_functions(headers: list[Path]) -> list[str]:
+    """The public functions whose prototype in a kernel header carries an ACSL contract."""
+    names: set[str] = set()
+    for h in headers:
+        names.update(CONTRACT_RE.findall(h.read_text()))
+    return sorted(names)
 
 
 def function_of(goal: str, functions: list[str]) -> str:
@@ -86,6 +99,7 @@ def main(argv: list[str]) -> int:
     version = subprocess.run([args.frama_c, "-version"], stdout=subprocess.PIPE,
                              text=True).stdout.strip()
     reasons = json.loads((HERE / "unproved.json").read_text()) if (HERE / "unproved.json").exists() else {}
+    not_run_reasons = reasons.get("_not_in_run", {})
     reasons = {k: v for k, v in reasons.items() if not k.startswith("_")}
 
     functions: list[str] = []
@@ -141,15 +155,22 @@ def main(argv: list[str]) -> int:
         it["all_proved"] = it["goals_proved"] == it["goals_total"]
         items.append(it)
 
+    # public contracts WP never saw (their function is not in the sources): not proved either
+    headers = sorted((HERE.parent.parent / "kernel" / "include" / "phaseguard").glob("*.h"))
+    not_in_run = [{"function": f, "reason": not_run_reasons.get(f, "no reason recorded: investigate")}
+                  for f in contracted_functions(headers) if functions and f not in functions]
+
     proved = sum(i["goals_proved"] for i in items)
     total = sum(i["goals_total"] for i in items)
     strict = os.environ.get("PG_PROOFS_STRICT", "") == "1"
     unexplained = [u for u in unproved if u["reason"].startswith("no reason recorded")]
     names = {u["goal"] for u in unproved}
     stale = [k for k in reasons if not any(fnmatch.fnmatch(n, k) for n in names)]
-    # ok: nothing unproved without a recorded reason, no stale reason (strict: nothing unproved)
+    unexplained += [n for n in not_in_run if n["reason"].startswith("no reason recorded")]
+    # ok: nothing unproved without a recorded reason, no stale reason (strict: nothing unproved,
+    # and every public contract in the run)
     ok = (proc.returncode == 0 and total > 0 and not unexplained and not stale
-          and (proved == total or not strict))
+          and ((proved == total and not not_in_run) or not strict))
     result = {
         "tool": "frama-c-wp" if "real" not in args.model else "frama-c-wp-real",
         "version": version,
@@ -160,12 +181,14 @@ def main(argv: list[str]) -> int:
         "summary": {"goals_proved": proved, "goals_total": total,
                     "goals_not_proved": total - proved,
                     "not_proved_without_reason": len(unexplained),
-                    "functions": len(items), "wall_time_s": round(wall, 1)},
-        "gate": ("strict: every goal proved" if strict else
+                    "functions": len(items), "public_contracts_not_in_run": len(not_in_run),
+                    "wall_time_s": round(wall, 1)},
+        "gate": ("strict: every goal proved and every public contract in the run" if strict else
                  "every goal proved, or not proved with its reason in proofs/wp/unproved.json"),
         "stale_reasons": stale,
         "items": items,
         "unproved": unproved,
+        "not_in_run": not_in_run,
     }
     if proc.returncode != 0:
         result["error"] = f"frama-c exited with {proc.returncode}; see {log}"
@@ -174,6 +197,8 @@ def main(argv: list[str]) -> int:
           f"{len(unproved)} not proved, {wall:.0f} s; log {log}")
     for u in unproved:
         print(f"  NOT PROVED {u['goal']}: {u['reason']}")
+    for n in not_in_run:
+        print(f"  NOT IN THE WP RUN {n['function']}: {n['reason']}")
     for k in stale:
         print(f"  STALE reason in proofs/wp/unproved.json (goal now proved or gone): {k}")
     return 0 if ok else 1
