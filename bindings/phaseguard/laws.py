@@ -155,19 +155,34 @@ def rsz(x: Any, xh: Any, *, margin: float = 0.0, radius: float = 0.3,
     return float(g[0])
 
 
-# ---- raw building blocks (no checks: arguments must be finite and within the limits) ----------
+# ---- raw building blocks: measurements unchecked (they must be finite and within the limits);
+# ---- the blends' kappas are checked -------------------------------------------------------------
 def orb_ratio(x: Any, v: Any, xh: Any, margin: float = 0.0) -> float:
     """u = v^T p / (|p| d) [1/s] (pg_orb_ratio)."""
     return float(lib.pg_orb_ratio(_vec3("x", x), _vec3("v", v), _vec3("xh", xh), float(margin)))
 
 
+def _check_kappas(kappa_in: float, kappa_out: float) -> None:
+    """Raises ConfigError unless the kernel's validator accepts the two kappas (the precondition
+    of pg_orb_blend and pg_orb_shaped): checked in a default configuration of its own, so the
+    call is reentrant."""
+    cfg = ffi.new("PgConfig*")
+    lib.pg_config_default(cfg)
+    cfg.kappa_in = float(kappa_in)
+    cfg.kappa_out = float(kappa_out)
+    _raise_on_parameter(Status(lib.pg_config_validate(cfg)),
+                        {"kappa_in": kappa_in, "kappa_out": kappa_out}, _ORB_ARGUMENTS)
+
+
 def orb_blend(u: float, kappa_in: float, kappa_out: float) -> float:
-    """Continuous orb blend of u (pg_orb_blend)."""
+    """Continuous orb blend of u (pg_orb_blend); any u, kappas checked (ConfigError)."""
+    _check_kappas(kappa_in, kappa_out)
     return float(lib.pg_orb_blend(float(u), float(kappa_in), float(kappa_out)))
 
 
 def orb_shaped(u: float, kappa_in: float, kappa_out: float) -> float:
-    """Shaped-orb fixed point gamma = blend((1 - gamma) u) (pg_orb_shaped)."""
+    """Shaped-orb fixed point gamma = blend((1 - gamma) u) (pg_orb_shaped); kappas checked."""
+    _check_kappas(kappa_in, kappa_out)
     return float(lib.pg_orb_shaped(float(u), float(kappa_in), float(kappa_out)))
 
 

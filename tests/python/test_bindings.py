@@ -291,6 +291,12 @@ BAD_PARAMETERS = [
     (lambda: pg.fuse(0.2, 0.4, 0.5, 0.5, fusion=5), "fusion", "PG_ERR_CFG_FUSION"),
     (lambda: pg.rsz(X, XH, radius=-1.0), "radius", "PG_ERR_CFG_RSZ"),
     (lambda: pg.rsz(X, XH, speed_factor=1.5), "speed_factor", "PG_ERR_CFG_RSZ"),
+    # the raw blends check their kappas (the C functions' precondition)
+    (lambda: pg.orb_blend(0.3, 0.0, 1.5), "kappa_in", "PG_ERR_CFG_KAPPA_IN"),
+    (lambda: pg.orb_blend(0.3, 1.0e-4, 1.5), "kappa_in", "PG_ERR_CFG_KAPPA_IN"),
+    (lambda: pg.orb_blend(0.3, 0.5, math.nan), "kappa_out", "PG_ERR_CFG_KAPPA_OUT"),
+    (lambda: pg.orb_shaped(0.3, 1.5, 0.5), "kappa_out", "PG_ERR_CFG_KAPPA_OUT"),
+    (lambda: pg.orb_shaped(0.3, math.inf, 2.0), "kappa_in", "PG_ERR_CFG_KAPPA_IN"),
 ]
 
 
