@@ -62,6 +62,7 @@ void pg_config_default(PgConfig* cfg)
 
 /* True when lo <= x <= hi (false for NaN). */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures flag: \result == 0 || \result == 1;
     ensures def: \result == 1 <==> pg_in(x, lo, hi);
  */
@@ -72,6 +73,7 @@ static int in_range(double x, double lo, double hi)
 
 /* True when lo < x <= hi (false for NaN). */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures flag: \result == 0 || \result == 1;
     ensures def: \result == 1 <==> pg_in_open(x, lo, hi);
  */
@@ -82,6 +84,7 @@ static int in_range_open(double x, double lo, double hi)
 
 /* True when the enum value e is one of 0 .. count - 1. */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures flag: \result == 0 || \result == 1;
     ensures def: \result == 1 <==> 0 <= e < count;
  */
@@ -98,6 +101,7 @@ static int enum_ok(int e, int count)
  * cvc5 and z3 do not decide on doubles. Defensive: never false after the range checks. */
 /*@ requires ranges: pg_in(kappa_in, (double)PG_KAPPA_MIN, (double)1.0e3) &&
                      pg_in(kappa_out, (double)PG_KAPPA_MIN, (double)1.0e3);
+    exits never: \false;
     assigns \nothing;
     ensures flag: \result == 0 || \result == 1;
     ensures def: \result == 1 <==> pg_orb_thresholds_ok(kappa_in, kappa_out);
@@ -188,6 +192,7 @@ PgStatus pg_check_rsz(double radius, double speed_factor)
 }
 
 /*@ requires valid: \valid_read(cfg);
+    exits never: \false;
     assigns \nothing;
     ensures names: \result == PG_OK || (PG_ERR_CFG_KAPPA_IN <= \result <= PG_ERR_CFG_LAW);
     ensures ok: \result == PG_OK <==> pg_laws_cfg_ok(cfg);
@@ -222,6 +227,7 @@ static PgStatus validate_laws(const PgConfig* cfg)
 }
 
 /*@ requires valid: \valid_read(cfg);
+    exits never: \false;
     assigns \nothing;
     ensures names: \result == PG_OK || (PG_ERR_CFG_SSM <= \result <= PG_ERR_CFG_UNCERTAINTY);
     ensures ok: \result == PG_OK <==> pg_baselines_cfg_ok(cfg);

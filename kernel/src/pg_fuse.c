@@ -11,6 +11,7 @@
  * only in a small context. */
 /*@ requires beta: pg_in(beta, (double)0.0, (double)1.0e6);
     requires sum: pg_in_open(sum, (double)0.0, (double)2.0e6);
+    exits never: \false;
     assigns \nothing;
     ensures zero: pg_is_zero(beta) ==> pg_is_zero(\result);
     ensures one: \eq_double(beta, sum) ==> pg_is_one(\result);
@@ -25,6 +26,7 @@ static double fuse_weight(double beta, double sum)
                       pg_in(beta_pw, (double)0.0, (double)1.0e6) &&
                       \lt_double((double)0.0, \add_double(beta_io, beta_pw));
     requires gammas: pg_unit(gamma_io) && pg_unit(gamma_pw);
+    exits never: \false;
     assigns \nothing;
     ensures range: pg_unit(\result);
     ensures io_removed: pg_is_zero(beta_io) ==> pg_same(\result, gamma_pw);

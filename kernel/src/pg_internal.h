@@ -9,6 +9,7 @@
 
 /* PG_OK, PG_ERR_CFG_KAPPA_IN or PG_ERR_CFG_KAPPA_OUT. */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures codes: \result == PG_OK || \result == PG_ERR_CFG_KAPPA_IN ||
                    \result == PG_ERR_CFG_KAPPA_OUT;
     ensures ok: \result == PG_OK <==> pg_kappa_ok(kappa_in, kappa_out);
@@ -17,6 +18,7 @@ PgStatus pg_check_kappa(double kappa_in, double kappa_out);
 
 /* PG_OK, PG_ERR_CFG_ALPHA, PG_ERR_CFG_R_IN or PG_ERR_CFG_R_OUT for n_samples weights. */
 /*@ requires valid: 2 <= n_samples <= PG_MAX_SAMPLES ==> \valid_read(alpha + (0 .. n_samples - 1));
+    exits never: \false;
     assigns \nothing;
     ensures codes: \result == PG_OK || \result == PG_ERR_CFG_WINDOW_N ||
                    \result == PG_ERR_CFG_ALPHA || \result == PG_ERR_CFG_R_IN ||
@@ -27,6 +29,7 @@ PgStatus pg_check_window(const double alpha[], uint32_t n_samples, double r_in, 
 
 /* PG_OK, PG_ERR_CFG_BETA, PG_ERR_CFG_BETA_ZERO or PG_ERR_CFG_FUSION. */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures codes: \result == PG_OK || \result == PG_ERR_CFG_BETA ||
                    \result == PG_ERR_CFG_BETA_ZERO || \result == PG_ERR_CFG_FUSION;
     ensures ok: \result == PG_OK <==> pg_fusion_ok(beta_io, beta_pw, fusion);
@@ -35,6 +38,7 @@ PgStatus pg_check_fusion(double beta_io, double beta_pw, PgFusion fusion);
 
 /* PG_OK or PG_ERR_CFG_RSZ. */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures codes: \result == PG_OK || \result == PG_ERR_CFG_RSZ;
     ensures ok: \result == PG_OK <==> pg_rsz_ok(radius, speed_factor);
  */
@@ -43,6 +47,7 @@ PgStatus pg_check_rsz(double radius, double speed_factor);
 /* The phase parameters of *cfg (omega, dt, limiter bounds, phase mode): PG_OK, PG_ERR_CFG_OMEGA,
  * PG_ERR_CFG_DT, PG_ERR_CFG_LIMITER or PG_ERR_CFG_PHASE_MODE. */
 /*@ requires valid: \valid_read(cfg);
+    exits never: \false;
     assigns \nothing;
     ensures codes: \result == PG_OK || \result == PG_ERR_CFG_OMEGA || \result == PG_ERR_CFG_DT ||
                    \result == PG_ERR_CFG_LIMITER || \result == PG_ERR_CFG_PHASE_MODE;
@@ -52,6 +57,7 @@ PgStatus pg_check_phase_config(const PgConfig* cfg);
 
 /* Measurement checks (pg_check.c): PG_OK, PG_ERR_NONFINITE or PG_ERR_RANGE. */
 /*@ requires bounds: \is_finite(lo) && \is_finite(hi);
+    exits never: \false;
     assigns \nothing;
     ensures codes: pg_meas_status(\result);
     ensures nonfinite: \result == PG_ERR_NONFINITE <==> !\is_finite(x);
@@ -61,6 +67,7 @@ PgStatus pg_check_scalar(double x, double lo, double hi);
 
 /*@ requires valid: \valid_read(x + (0 .. 2));
     requires limit_ok: \is_finite(limit) && \le_double((double)0.0, limit);
+    exits never: \false;
     assigns \nothing;
     ensures codes: pg_meas_status(\result);
     ensures nonfinite: \result == PG_ERR_NONFINITE <==> !pg_vec_finite(x);
@@ -73,6 +80,7 @@ PgStatus pg_check_vec(const double x[3], double limit);
 /*@ requires valid_a: \valid_read(a + (0 .. 2));
     requires valid_b: b == \null || \valid_read(b + (0 .. 2));
     requires valid_c: c == \null || \valid_read(c + (0 .. 2));
+    exits never: \false;
     assigns \nothing;
     ensures codes: pg_meas_status(\result);
     ensures nonfinite: \result == PG_ERR_NONFINITE <==>
@@ -89,6 +97,7 @@ PgStatus pg_check_pair_args(const double a[3], const double b[3], const double c
 
 /* The more severe of two measurement statuses (PG_ERR_NONFINITE over PG_ERR_RANGE over PG_OK). */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures nonfinite: (a == PG_ERR_NONFINITE || b == PG_ERR_NONFINITE) ==>
                        \result == PG_ERR_NONFINITE;
     ensures first_ok: (a != PG_ERR_NONFINITE && b != PG_ERR_NONFINITE && a == PG_OK) ==>
@@ -105,6 +114,7 @@ void pg_fault_record(PgOutput* out, uint32_t field, int32_t index, PgStatus stat
 /* pg_phase_advance for a configuration and state already checked (pg_step): the next state. */
 /*@ requires valid: \valid_read(cfg) && \valid_read(state);
     requires checked: pg_phase_cfg_ok(cfg) && pg_phase_ok(cfg, state);
+    exits never: \false;
     assigns errno;
     ensures phi: pg_unit(\result.phi);
     ensures omega: pg_in(\result.omega, (double)0.0, cfg->omega);

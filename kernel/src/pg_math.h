@@ -12,6 +12,7 @@
  * limit >= 0) so that Eva narrows x and WP needs no libm contract for non-finite arguments. */
 /*@ requires limit_ok: \is_finite(limit) && \le_double((double)0.0, limit);
     assigns \nothing;
+    exits never: \false;
     ensures flag: \result == 0 || \result == 1;
     ensures def: \result == 0 <==> pg_mag(x, limit);
  */
@@ -24,6 +25,7 @@ static inline int pg_is_bad(double x, double limit)
 /*@ requires valid: \valid_read(x + (0 .. 2));
     requires limit_ok: \is_finite(limit) && \le_double((double)0.0, limit);
     assigns \nothing;
+    exits never: \false;
     ensures flag: \result == 0 || \result == 1;
     ensures def: \result == 0 <==> pg_vec_mag(x, limit);
  */
@@ -35,6 +37,7 @@ static inline int pg_is_bad3(const double x[3], double limit)
 /* True when x is finite (used only to tell PG_ERR_NONFINITE from PG_ERR_RANGE); the same truth
  * value as fabs(x) <= DBL_MAX. */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures flag: \result == 0 || \result == 1;
     ensures def: \result == 1 <==> \is_finite(x);
  */
@@ -45,6 +48,7 @@ static inline int pg_is_finite(double x)
 
 /*@ requires valid: \valid_read(x + (0 .. 2));
     assigns \nothing;
+    exits never: \false;
     ensures flag: \result == 0 || \result == 1;
     ensures def: \result == 1 <==> pg_vec_finite(x);
  */
@@ -57,6 +61,7 @@ static inline int pg_is_finite3(const double x[3])
  * that Eva sees each product as a square (never negative). */
 /*@ requires valid: \valid_read(a + (0 .. 2));
     assigns \nothing;
+    exits never: \false;
     ensures def: pg_same(\result, pg_l_dot3(a, a));
  */
 static inline double pg_norm2(const double a[3])
@@ -73,6 +78,7 @@ static inline double pg_norm2(const double a[3])
  * branch (proved on its own, the merged goal times out). */
 /*@ requires valid: \valid_read(a + (0 .. 2)) && \valid_read(b + (0 .. 2));
     assigns \nothing;
+    exits never: \false;
     ensures def: pg_same(\result, pg_l_dot3(a, b));
  */
 static inline double pg_dot3(const double a[3], const double b[3])
@@ -91,6 +97,7 @@ static inline double pg_dot3(const double a[3], const double b[3])
 /* Squared distance |a - b|^2. */
 /*@ requires valid: \valid_read(a + (0 .. 2)) && \valid_read(b + (0 .. 2));
     assigns \nothing;
+    exits never: \false;
     ensures def: pg_same(\result, pg_l_dist2(a, b));
  */
 static inline double pg_dist2(const double a[3], const double b[3])
@@ -102,6 +109,7 @@ static inline double pg_dist2(const double a[3], const double b[3])
 }
 
 /*@ assigns \nothing;
+    exits never: \false;
     ensures lt: \lt_double(a, b) ==> pg_same(\result, a);
     ensures ge: !\lt_double(a, b) ==> pg_same(\result, b);
  */
@@ -111,6 +119,7 @@ static inline double pg_min(double a, double b)
 }
 
 /*@ assigns \nothing;
+    exits never: \false;
     ensures gt: \lt_double(b, a) ==> pg_same(\result, a);
     ensures le: !\lt_double(b, a) ==> pg_same(\result, b);
     ensures floor: \is_NaN(b) || \le_double(b, \result);
@@ -123,6 +132,7 @@ static inline double pg_max(double a, double b)
 /* Clamps x to [lo, hi]; NaN maps to hi (the conservative end for gammas). */
 /*@ requires bounds: \is_finite(lo) && \is_finite(hi) && \le_double(lo, hi);
     assigns \nothing;
+    exits never: \false;
     ensures range: pg_in(\result, lo, hi);
     ensures inside: pg_in(x, lo, hi) ==> pg_same(\result, x);
     ensures below: \lt_double(x, lo) ==> pg_same(\result, lo);
@@ -150,6 +160,7 @@ static inline double pg_clamp(double x, double lo, double hi)
  * nearest to the true cosine), so the result is the same, and the proof of the NaN clause needs
  * nothing from libm's cos contract, which bounds the cosine to [-1, 1] and no more. */
 /*@ assigns errno;
+    exits never: \false;
     ensures range: pg_unit(\result);
     ensures nan: \is_NaN(t) ==> pg_is_one(\result);
  */

@@ -43,6 +43,7 @@ PgStatus pg_path_validate(const PgPath* path)
 /* phi mapped into [0, 1]: wrapped for a cyclic path, clamped otherwise. */
 /*@ requires valid: \valid_read(path);
     assigns \nothing;
+    exits never: \false;
     ensures range: pg_unit(\result);
  */
 static double path_phase(const PgPath* path, double phi)
@@ -65,6 +66,7 @@ static double path_phase(const PgPath* path, double phi)
 /*@ requires valid: \valid_read(path);
     requires count: 2 <= path->n <= PG_MAX_WAYPOINTS;
     assigns \nothing;
+    exits never: \false;
     ensures segment: 0 <= \result <= path->n - 2;
  */
 static uint32_t path_segment(const PgPath* path, double p)
@@ -96,6 +98,7 @@ static uint32_t path_segment(const PgPath* path, double p)
                   \separated(a + (0 .. 2), pos + (0 .. 2), dpos + (0 .. 2)) &&
                   \separated(b + (0 .. 2), pos + (0 .. 2), dpos + (0 .. 2));
     assigns pos[0 .. 2], dpos[0 .. 2];
+    exits never: \false;
  */
 static void path_lerp(const double a[3], const double b[3], double t, double span, double pos[3],
                       double dpos[3])
@@ -119,6 +122,7 @@ static void path_lerp(const double a[3], const double b[3], double t, double spa
     requires sep: \separated(pos + (0 .. 2), dpos + (0 .. 2)) &&
                   \separated(path, pos + (0 .. 2)) && \separated(path, dpos + (0 .. 2));
     assigns pos[0 .. 2], dpos[0 .. 2];
+    exits never: \false;
  */
 static void eval_unchecked(const PgPath* path, double phi, double pos[3], double dpos[3])
 {
@@ -190,6 +194,7 @@ PgStatus pg_path_window(const PgPath* path, double phi, double window_delta, uin
     requires count: 1 <= n <= PG_MAX_WINDOW;
     requires sep: \separated(path, window + (0 .. PG_MAX_WINDOW));
     assigns window[0 .. PG_MAX_WINDOW][0 .. 2], errno;
+    exits never: \false;
     ensures codes: \result == PG_OK || \result == PG_ERR_NULL || \result == PG_ERR_PATH;
  */
 static PgStatus path_fill_window(const PgPath* path, double phi, double window_delta, uint32_t n,
@@ -202,6 +207,7 @@ static PgStatus path_fill_window(const PgPath* path, double phi, double window_d
  * robot rests. */
 /*@ requires valid: \valid_read(dpos + (0 .. 2)) && \valid(vel + (0 .. 2));
     requires sep: \separated(dpos + (0 .. 2), vel + (0 .. 2));
+    exits never: \false;
     assigns vel[0 .. 2];
  */
 static void path_velocity(uint8_t cyclic, double phi, double omega, const double dpos[3],

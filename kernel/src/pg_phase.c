@@ -35,7 +35,9 @@ PgStatus pg_phase_check(const PgConfig* cfg, const PgPhase* state)
  * scale = s dt > 0. It is >= 0 (q >= 0, k >= 1, s > 0) and finite; approach_rate caps it with
  * acc_max. A function of its own so that the proof of approach_rate's bound sees only its result,
  * not the square root, ceiling and divisions. */
-/*@ assigns errno; */
+/*@ assigns errno;
+    exits never: \false;
+ */
 static double approach_formula(double error, double scale, double step)
 {
     /* q is capped at 1e300 so that 1 + 8q stays finite: with |e| <= 1e3 the cap only acts for
@@ -55,6 +57,7 @@ static double approach_formula(double error, double scale, double step)
                      pg_in_open(jerk_max, (double)0.0, (double)1.0e9) &&
                      pg_in(dt, (double)1.0e-6, (double)1.0);
     requires error: pg_mag(error, (double)2.0e3);
+    exits never: \false;
     assigns errno;
     ensures bounded: pg_mag(\result, acc_max) || \is_NaN(\result);
  */
@@ -83,6 +86,7 @@ static double approach_rate(double error, double acc_max, double jerk_max, doubl
  * only its arguments. */
 /*@ requires jerk: pg_in_open(jerk, (double)0.0, (double)1.0e9);
     requires dt: pg_in(dt, (double)1.0e-6, (double)1.0);
+    exits never: \false;
     assigns \nothing;
     ensures range: pg_in(\result, (double)0.0, (double)1.0e9);
  */
@@ -96,6 +100,7 @@ static double jerk_per_tick(double jerk, double dt)
 /*@ requires omega: pg_in(omega, (double)0.0, (double)1.0e3);
     requires rate: pg_mag(rate, (double)1.0e9);
     requires dt: pg_in(dt, (double)1.0e-6, (double)1.0);
+    exits never: \false;
     assigns \nothing;
     ensures finite: \is_finite(\result);
  */
@@ -109,6 +114,7 @@ static double integrate_rate(double omega, double rate, double dt)
 /*@ requires omega: pg_in(omega, (double)0.0, (double)1.0e3);
     requires old: pg_in(omega_old, (double)0.0, (double)1.0e3);
     requires dt: pg_in(dt, (double)1.0e-6, (double)1.0);
+    exits never: \false;
     assigns \nothing;
     ensures finite: \is_finite(\result);
  */

@@ -26,6 +26,7 @@ double pg_ssm_speed_limit(const PgConfig* cfg, double distance, double human_spe
  * of its own (the same operation) so that its proof sees only its arguments. */
 /*@ requires dist: pg_in(dist, (double)0.0, (double)1.0e3);
     requires margin: pg_in(margin, (double)0.0, (double)PG_LIMIT_MARGIN);
+    exits never: \false;
     assigns \nothing;
     ensures bound: pg_mag(\result, (double)1.0e3);
  */
@@ -41,6 +42,7 @@ static double ssm_gap(double dist, double margin)
     requires cfg_ok: pg_valid_config(cfg);
     requires ranges: pg_pair_ok(x, xh, v, margin) &&
                      pg_in(human_speed, (double)0.0, (double)PG_LIMIT_SPEED);
+    exits never: \false;
     assigns errno;
     ensures range: pg_unit(\result);
  */
@@ -71,6 +73,7 @@ static double ssm_gamma(const PgConfig* cfg, const double x[3], const double v[3
  * the square root. */
 /*@ requires valid: \valid_read(x + (0 .. 2)) && \valid_read(xh + (0 .. 2));
     requires factor: pg_in(speed_factor, (double)0.0, (double)1.0);
+    exits never: \false;
     assigns errno;
     ensures range: pg_unit(\result);
  */

@@ -9,6 +9,7 @@
 /* The surface distance of window sample s from the keypoint xh, floored at contact. A function
  * of its own so that the proof of pg_window_psi's sum sees only its floor, not the square root. */
 /*@ requires valid: \valid_read(s + (0 .. 2)) && \valid_read(xh + (0 .. 2));
+    exits never: \false;
     assigns errno;
     ensures floor: \le_double((double)PG_MIN_DISTANCE, \result);
  */
@@ -22,6 +23,7 @@ static double surface_distance(const double s[3], const double xh[3], double mar
  * sign of an IEEE quotient (cvc5 and z3 time out on w >= 0, d >= 1e-3 ==> w / d >= 0). A function
  * of its own so that the proof of the sum sees only the sign, not the division. */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures nonneg: \le_double((double)0.0, \result);
  */
 static double psi_term(double w, double d)
@@ -75,6 +77,7 @@ double pg_window_blend(double psi, double psi_in, double psi_out)
     requires ranges: pg_samples_ok(samples, n_samples) && pg_pair_ok(xh, \null, \null, margin);
     requires weights: \forall integer i; 0 <= i < n_samples ==>
                         pg_in(alpha[i], (double)0.0, (double)1.0e6);
+    exits never: \false;
     assigns errno;
     ensures range: pg_unit(\result);
  */

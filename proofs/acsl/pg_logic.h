@@ -10,6 +10,22 @@
 /* errno: the libm functions the kernel calls (sqrt, cos, floor, ceil) may assign it */
 #include <errno.h>
 
+/* The libm functions the kernel calls return to their caller: Frama-C's libc gives them no exits
+ * clause, so WP would otherwise consider an exit path at every call. These declarations add
+ * `exits \false` to the libc contracts (Frama-C merges the contracts of a function's
+ * declarations): part of the trusted base (proofs/README.md). */
+#include <math.h>
+/*@ exits never: \false; */
+extern double sqrt(double x);
+/*@ exits never: \false; */
+extern double cos(double x);
+/*@ exits never: \false; */
+extern double floor(double x);
+/*@ exits never: \false; */
+extern double ceil(double x);
+/*@ exits never: \false; */
+extern double fabs(double x);
+
 /* the types and constants the predicates below talk about (pg_types.h holds no ACSL) */
 #include "phaseguard/pg_types.h"
 

@@ -8,6 +8,7 @@
  * by the weighted mean with equal weights (Exp. III-C), no SSM floor, 1 kHz, clamped phase.
  * Does nothing when cfg is NULL. */
 /*@ requires valid: cfg == \null || \valid(cfg);
+    exits never: \false;
     assigns *cfg;
     behavior null:
       assumes cfg == \null;
@@ -25,6 +26,7 @@ void pg_config_default(PgConfig* cfg);
 /* Checks every parameter against its range (the one place ranges are stated) and returns PG_OK
  * or the status naming the first bad parameter (PG_ERR_CFG_*), PG_ERR_NULL for NULL. */
 /*@ requires valid: cfg == \null || \valid_read(cfg);
+    exits never: \false;
     assigns \nothing;
     behavior null:
       assumes cfg == \null;

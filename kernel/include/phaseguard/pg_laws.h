@@ -18,6 +18,7 @@
 /*@ requires valid: \valid_read(x + (0 .. 2)) && \valid_read(v + (0 .. 2)) &&
                    \valid_read(xh + (0 .. 2));
     requires ranges: pg_pair_ok(x, xh, v, margin);
+    exits never: \false;
     assigns errno;
     ensures not_nan: !\is_NaN(\result);
     ensures capped: \le_double(\result, (double)PG_ORB_RATIO_MAX);
@@ -32,6 +33,7 @@ double pg_orb_ratio(const double x[3], const double v[3], const double xh[3], do
  * lo = 0.5/kappa_out and hi = 0.5/kappa_in. kappa_in == kappa_out is a step at hi.
  * Requires 0 < kappa_in <= kappa_out (validated). Result in [0, 1]. */
 /*@ requires kappa: pg_kappa_ok(kappa_in, kappa_out);
+    exits never: \false;
     assigns errno;
     ensures range: pg_unit(\result);
     ensures inner: \le_double(\div_double((double)0.5, kappa_in), u) ==> pg_is_one(\result);
@@ -44,6 +46,7 @@ double pg_orb_blend(double u, double kappa_in, double kappa_out);
  * PG_ORB_FIXED_POINT_STEPS bisection steps; returns the upper end of the final bracket
  * (conservative). Unique because the left side rises with gamma and the right side does not. */
 /*@ requires kappa: pg_kappa_ok(kappa_in, kappa_out);
+    exits never: \false;
     assigns errno;
     ensures range: pg_unit(\result);
     ensures at_rest: \lt_double(u, \div_double((double)0.5, kappa_out)) ==> pg_is_zero(\result);
@@ -60,6 +63,7 @@ double pg_orb_shaped(double u, double kappa_in, double kappa_out);
     requires sep: gamma == \null || ((x == \null || \separated(gamma, x + (0 .. 2))) &&
                                       (v == \null || \separated(gamma, v + (0 .. 2))) &&
                                       (xh == \null || \separated(gamma, xh + (0 .. 2))));
+    exits never: \false;
     assigns *gamma, errno;
     behavior null_out:
       assumes gamma == \null;
@@ -114,6 +118,7 @@ PgStatus pg_orb_pair(const double x[3], const double v[3], const double xh[3], d
     requires ranges: pg_samples_ok(samples, n_samples) && pg_pair_ok(xh, \null, \null, margin);
     requires weights: \forall integer i; 0 <= i < n_samples ==>
                         pg_in(alpha[i], (double)0.0, (double)1.0e6);
+    exits never: \false;
     assigns errno;
     ensures nonneg: \le_double((double)0.0, \result);
  */
@@ -124,6 +129,7 @@ double pg_window_psi(const double samples[][3], uint32_t n_samples, const double
  * 0.5 (1 + cos(pi (psi_in - psi) / (psi_in - psi_out))) between; psi_in == psi_out is a step.
  * Requires 0 < psi_out <= psi_in. Result in [0, 1]. */
 /*@ assigns errno;
+    exits never: \false;
     ensures range: pg_unit(\result);
     ensures inner: \le_double(psi_in, psi) ==> pg_is_one(\result);
     ensures outer: \le_double(psi_out, psi_in) && \lt_double(psi, psi_out) ==> pg_is_zero(\result);
@@ -143,6 +149,7 @@ double pg_window_blend(double psi, double psi_in, double psi_out);
        \separated(gamma, samples + (0 .. n_samples - 1))) &&
       (alpha == \null || n_samples > PG_MAX_SAMPLES ||
        \separated(gamma, alpha + (0 .. n_samples - 1))));
+    exits never: \false;
     assigns *gamma, errno;
     behavior null_out:
       assumes gamma == \null;
@@ -191,6 +198,7 @@ PgStatus pg_window_pair(const double samples[][3], uint32_t n_samples, const dou
  * (PG_FUSION_MAX). Gammas must be in [0, 1]; weights in [0, 1e6], not both zero. On a bad
  * argument *gamma = 1 and a status names it. */
 /*@ requires valid: gamma == \null || \valid(gamma);
+    exits never: \false;
     assigns *gamma;
     behavior null_out:
       assumes gamma == \null;
@@ -236,6 +244,7 @@ PgStatus pg_fuse(double gamma_io, double gamma_pw, double beta_io, double beta_p
 /*@ requires valid: \valid_read(cfg);
     requires cfg_ok: pg_baselines_cfg_ok(cfg);
     requires args: pg_mag(distance, (double)1.0e3) && pg_in(human_speed, (double)0.0, (double)1.0e3);
+    exits never: \false;
     assigns errno;
     ensures nonneg: \le_double((double)0.0, \result);
  */
@@ -251,6 +260,7 @@ double pg_ssm_speed_limit(const PgConfig* cfg, double distance, double human_spe
                                       (x == \null || \separated(gamma, x + (0 .. 2))) &&
                                       (v == \null || \separated(gamma, v + (0 .. 2))) &&
                                       (xh == \null || \separated(gamma, xh + (0 .. 2))));
+    exits never: \false;
     assigns *gamma, errno;
     behavior null_out:
       assumes gamma == \null;
@@ -299,6 +309,7 @@ PgStatus pg_ssm_pair(const PgConfig* cfg, const double x[3], const double v[3],
                        (xh == \null || \valid_read(xh + (0 .. 2)));
     requires sep: gamma == \null || ((x == \null || \separated(gamma, x + (0 .. 2))) &&
                                       (xh == \null || \separated(gamma, xh + (0 .. 2))));
+    exits never: \false;
     assigns *gamma, errno;
     behavior null_out:
       assumes gamma == \null;

@@ -18,6 +18,7 @@ typedef struct {
 /* Returns PG_OK or PG_ERR_PATH (count, knots, non-finite or too large points, open cyclic path). */
 /*@ requires valid: path == \null || \valid_read(path);
     assigns \nothing;
+    exits never: \false;
     ensures codes: \result == PG_OK || \result == PG_ERR_NULL || \result == PG_ERR_PATH;
     ensures null: path == \null ==> \result == PG_ERR_NULL;
     ensures count: \result == PG_OK ==> 2 <= path->n <= PG_MAX_WAYPOINTS && path->cyclic <= 1;
@@ -32,6 +33,7 @@ PgStatus pg_path_validate(const PgPath* path);
     requires sep: pos == \null || dpos == \null || \separated(pos + (0 .. 2), dpos + (0 .. 2));
     requires sep_path: path == \null || ((pos == \null || \separated(path, pos + (0 .. 2))) &&
                                           (dpos == \null || \separated(path, dpos + (0 .. 2))));
+    exits never: \false;
     assigns pos[0 .. 2], dpos[0 .. 2], errno;
     ensures codes: \result == PG_OK || \result == PG_ERR_NULL || \result == PG_ERR_PATH;
  */
@@ -44,6 +46,7 @@ PgStatus pg_path_eval(const PgPath* path, double phi, double pos[3], double dpos
     requires sep: path == \null || samples == \null || n > PG_MAX_WINDOW ||
                   \separated(path, samples + (0 .. n));
     assigns samples[0 .. n][0 .. 2], errno;
+    exits never: \false;
     ensures codes: \result == PG_OK || \result == PG_ERR_NULL || \result == PG_ERR_PATH;
  */
 PgStatus pg_path_window(const PgPath* path, double phi, double window_delta, uint32_t n,
@@ -55,6 +58,7 @@ PgStatus pg_path_window(const PgPath* path, double phi, double window_delta, uin
                     (in == \null || \valid(in));
     requires sep: in == \null || ((path == \null || \separated(path, in)) &&
                                    (cfg == \null || \separated(cfg, in)));
+    exits never: \false;
     assigns in->robot_pos[robot][0 .. 2], in->robot_vel[robot][0 .. 2],
             in->window[robot][0 .. PG_MAX_WINDOW][0 .. 2], errno;
     ensures codes: \result == PG_OK || \result == PG_ERR_NULL || \result == PG_ERR_PATH;

@@ -7,6 +7,7 @@
 /* Returns a phase state at phase phi [0, 1] moving at rate omega [1/s] with zero rate change.
  * Out-of-range arguments are clamped; non-finite ones give 0. */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures phi: pg_unit(\result.phi);
     ensures omega: pg_in(\result.omega, (double)0.0, (double)PG_LIMIT_PHASE_RATE);
     ensures at_rest: pg_is_zero(\result.omega_rate);
@@ -18,6 +19,7 @@ PgPhase pg_phase_make(double phi, double omega);
 /* Checks a phase state: finite, phi in [0, 1], omega in [0, cfg->omega], |omega_rate| within
  * cfg->phase_acc_max. Returns PG_OK or PG_ERR_PHASE_STATE. cfg must validate. */
 /*@ requires valid: (cfg == \null || \valid_read(cfg)) && (state == \null || \valid_read(state));
+    exits never: \false;
     assigns \nothing;
     behavior null:
       assumes cfg == \null || state == \null;
@@ -41,6 +43,7 @@ PgStatus pg_phase_check(const PgConfig* cfg, const PgPhase* state);
     requires valid_in: (cfg == \null || \valid_read(cfg)) && (state == \null || \valid_read(state));
     requires sep: next == \null || ((cfg == \null || \separated(next, cfg)) &&
                                      (state == \null || \separated(next, state)));
+    exits never: \false;
     assigns *next, errno;
     behavior null_out:
       assumes next == \null;

@@ -60,6 +60,7 @@ typedef enum {
 /* Returns a static, NUL-terminated name of a status ("PG_OK", ...); "PG_STATUS_UNKNOWN" for
  * values outside [0, PG_STATUS_COUNT). */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures named: \result != \null;
  */
 const char* pg_status_str(PgStatus status);
@@ -67,6 +68,7 @@ const char* pg_status_str(PgStatus status);
 /* Returns the static name of one fault bit ("PG_FAULT_WINDOW", ...), or "PG_FAULT_NONE" for 0
  * and "PG_FAULT_UNKNOWN" for anything that is not exactly one known bit. */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures named: \result != \null;
  */
 const char* pg_fault_str(uint32_t fault_bit);

@@ -6,6 +6,7 @@
 
 /* Zeroes *in: no robot points, no keypoints, phase at rest at 0. */
 /*@ requires valid: in == \null || \valid(in);
+    exits never: \false;
     assigns *in;
     behavior null:
       assumes in == \null;
@@ -29,6 +30,7 @@ void pg_input_clear(PgInput* in);
     requires valid_in: (cfg == \null || \valid_read(cfg)) && (in == \null || \valid_read(in));
     requires sep: out == \null || ((cfg == \null || \separated(out, cfg)) &&
                                     (in == \null || \separated(out, in)));
+    exits never: \false;
     assigns *out, errno;
     behavior null_out:
       assumes out == \null;

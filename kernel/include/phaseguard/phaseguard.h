@@ -24,12 +24,14 @@
 
 /* Returns the kernel version, "MAJOR.MINOR.PATCH". */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures named: \result != \null;
  */
 const char* pg_version(void);
 
 /* Returns the compiler and flags the kernel was built with (static string). */
 /*@ assigns \nothing;
+    exits never: \false;
     ensures named: \result != \null;
  */
 const char* pg_build_info(void);
