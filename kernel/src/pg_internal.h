@@ -111,6 +111,9 @@ PgStatus pg_status_worse(PgStatus a, PgStatus b);
  * first fault. */
 void pg_fault_record(PgOutput* out, uint32_t field, int32_t index, PgStatus status);
 
+/* The pair of a law no pair decided: no robot point, no keypoint (pg_step_checks.c). */
+extern const PgPair pg_pair_none;
+
 /* pg_phase_advance for a configuration and state already checked (pg_step): the next state. */
 /*@ requires valid: \valid_read(cfg) && \valid_read(state);
     requires checked: pg_phase_cfg_ok(cfg) && pg_phase_ok(cfg, state);

@@ -509,7 +509,6 @@ PgStatus pg_step(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     PgKeypoints kp;
     PgSsmBest sb;
     double alpha_sum = 0.0;
-    const PgPair none = {-1, -1};
     uint32_t r;
     st = pg_step_checks(cfg, in, out);
     if (st != PG_OK) {
@@ -530,10 +529,10 @@ PgStatus pg_step(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     for (r = 0u; r < PG_MAX_ROBOT_POINTS; ++r) {
         ex.near[r] = 0u;
     }
-    ex.pair_io = none;
-    ex.pair_pw = none;
-    ex.pair_ssm = none;
-    ex.pair_rsz = none;
+    ex.pair_io = pg_pair_none;
+    ex.pair_pw = pg_pair_none;
+    ex.pair_ssm = pg_pair_none;
+    ex.pair_rsz = pg_pair_none;
     keypoints_prepare(cfg, in, &kp);
     sb.robot = -1;
     sb.d_common = 1.0e9;

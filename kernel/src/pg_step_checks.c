@@ -7,10 +7,11 @@
 #include "phaseguard/pg_phase.h"
 #include "pg_internal.h"
 
+const PgPair pg_pair_none = {-1, -1};
+
 /* The conservative output every public entry writes first: gamma = 1 for every law, at rest. */
 static void output_failsafe(PgOutput* out)
 {
-    const PgPair none = {-1, -1};
     out->status = PG_OK;
     out->faults = 0u;
     out->bad_field = 0u;
@@ -27,10 +28,10 @@ static void output_failsafe(PgOutput* out)
     out->omega_target = 0.0;
     out->omega_star = 0.0;
     out->phase = pg_phase_make(0.0, 0.0);
-    out->pair_io = none;
-    out->pair_pw = none;
-    out->pair_ssm = none;
-    out->pair_rsz = none;
+    out->pair_io = pg_pair_none;
+    out->pair_pw = pg_pair_none;
+    out->pair_ssm = pg_pair_none;
+    out->pair_rsz = pg_pair_none;
 }
 
 PgStatus pg_step_checks(const PgConfig* cfg, const PgInput* in, PgOutput* out)
