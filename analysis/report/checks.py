@@ -140,14 +140,19 @@ def _selected(names: list[str], patterns: list[str]) -> list[str]:
     return [n for n in names if any(fnmatch.fnmatchcase(n, p) for p in patterns)]
 
 
+def item_ok(item: dict[str, Any]) -> bool:
+    """A proof result's item is ok unless it says otherwise: "ok" false, or (a WP function)
+    "all_proved" false."""
+    return item.get("ok", True) is True and item.get("all_proved", True) is True
+
+
 def judge_proof(data: dict[str, Any], select: list[str]) -> Outcome:
     items = data.get("items", [])
     names = [str(i.get("name", "")) for i in items]
     chosen = set(_selected(names, select))
     if select and not chosen:
         return Outcome(MISSING, f"no item matches {select}")
-    bad = [i.get("name") for i in items
-           if i.get("name") in chosen and i.get("ok", True) is not True]
+    bad = [i.get("name") for i in items if i.get("name") in chosen and not item_ok(i)]
     summary = ", ".join(f"{k}={v}" for k, v in data.get("summary", {}).items())
     obs = {"items": len(chosen), "not_ok": bad[:10], "summary": data.get("summary", {})}
     if data.get("ok") is not True and not select and not bad:

@@ -112,7 +112,7 @@ def _artefact_ok(a: collect.Artefact) -> bool | None:
     if a.state != "present":
         return None
     if a.format == "proof-result":
-        return a.data.get("ok") is True and all(i.get("ok", True) is True for i in a.data["items"])
+        return a.data.get("ok") is True and all(checks.item_ok(i) for i in a.data["items"])
     if a.format == "junit":
         return a.data["failures"] == 0 and a.data["errors"] == 0
     rec = a.step_record or {}

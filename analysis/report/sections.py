@@ -10,6 +10,7 @@ import subprocess
 from pathlib import Path
 from typing import Any
 
+from analysis.report.checks import item_ok
 from analysis.report.html import badge, esc, generic, image, kv, table
 
 PROOF_KEYS = ("tool", "version", "generated", "model", "command", "ok")
@@ -39,10 +40,10 @@ def _proof_file(doc: dict[str, Any], a: dict[str, Any]) -> str:
     data = doc["data"].get(a["id"])
     if data is None:
         return f"<h3>{esc(a['title'])}</h3>" + _missing(a, a["path"])
-    ok = data.get("ok") is True and all(i.get("ok", True) is True for i in data.get("items", []))
+    ok = data.get("ok") is True and all(item_ok(i) for i in data.get("items", []))
     head = {k: data.get(k) for k in PROOF_KEYS if k in data}
     extra = {k: v for k, v in data.items() if k not in (*PROOF_KEYS, "summary", "items")}
-    items = sorted(data.get("items", []), key=lambda i: i.get("ok", True) is True)
+    items = sorted(data.get("items", []), key=item_ok)
     real = "real" in str(data.get("model", "")).lower()
     warn = ('<p><b>Real-number model: rounding is ignored. This is not evidence about the '
             "floating-point kernel.</b></p>" if real else "")

@@ -363,3 +363,20 @@ def test_usage_errors_exit_2(tmp_path):
     assert phaseguard_cli().returncode == 2
     assert phaseguard_cli("nonsense").returncode == 2
     assert phaseguard_cli("report", "--jobs", "0", "--out", str(tmp_path)).returncode == 2
+
+
+def test_a_selected_wp_function_with_an_unproved_goal_fails():
+    """judge_proof on a WP result: a function item with all_proved false fails the selection
+    that names it (WP items carry all_proved, not ok), and passes once it is proved."""
+    from analysis.report.checks import FAIL, PASS, judge_proof
+
+    def wp(all_proved: bool) -> dict:
+        return {"ok": False, "summary": {},
+                "items": [{"name": "pg_config_validate", "goals_proved": 15 if all_proved else 14,
+                           "goals_total": 15, "all_proved": all_proved},
+                          {"name": "pg_orb_ratio", "goals_proved": 3, "goals_total": 3,
+                           "all_proved": True}]}
+
+    broken = judge_proof(wp(False), ["*config*"])
+    assert broken.status == FAIL and "pg_config_validate" in broken.detail
+    assert judge_proof(wp(True), ["*config*"]).status == PASS
