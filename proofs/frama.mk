@@ -33,6 +33,9 @@ PG_WP_SOURCES ?= kernel/src/pg_check.c kernel/src/pg_config.c kernel/src/pg_orb.
   kernel/src/pg_path.c
 PG_WP_TIMEOUT ?= 5
 PG_WP_PAR ?= 2
+# WP sessions at once, each over a shard of PG_WP_SOURCES (-wp-par is shared out between them):
+# WP builds a session's goals on one core, which is most of a replay from the cache
+PG_WP_JOBS ?= 2
 PG_WP_PROVERS ?= qed,cvc5,z3w
 # WP cache (committed): prover results keyed by a digest of each goal, prover and limits, so a
 # replay runs a prover only for goals that changed. replay: use it, never write it (CI);
@@ -70,13 +73,13 @@ proofs-wp:
 	@mkdir -p $(PG_FC_BUILD) proofs/results $(PG_WP_CACHE_DIR)
 	@$(PY) proofs/wp/run_wp.py --frama-c $(FRAMAC) --out $(PG_FC_BUILD) --model 'Typed+float' \
 	  --result proofs/results/wp.json --cpp '$(PG_FC_CPP)' --sources $(PG_WP_SOURCES) \
-	  --wp-opts '$(PG_WP_COMMON)'
+	  --jobs $(PG_WP_JOBS) --wp-opts '$(PG_WP_COMMON)'
 
 proofs-wp-real:
 	@mkdir -p $(PG_FC_BUILD) $(PG_WP_CACHE_DIR)
 	@$(PY) proofs/wp/run_wp.py --frama-c $(FRAMAC) --out $(PG_FC_BUILD) --model 'Typed+real' \
 	  --result $(PG_FC_BUILD)/wp-real.json --cpp '$(PG_FC_CPP)' --sources $(PG_WP_SOURCES) \
-	  --wp-opts '$(PG_WP_COMMON)'
+	  --jobs $(PG_WP_JOBS) --wp-opts '$(PG_WP_COMMON)'
 
 proofs-frama-clean:
 	rm -rf $(PG_FC_BUILD)

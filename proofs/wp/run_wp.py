@@ -1,12 +1,15 @@
 """Runs Frama-C/WP on the kernel and writes a proofs/results/*.json file (schema: proofs/summary.py).
 
-One Frama-C session over the given sources proves every contract, loop annotation, RTE guard
-and lemma that WP can see. The result lists, per function, the goals proved over the goals
-generated, the provers that proved them and the summed prover time; every goal that is not
-proved is listed by name with the reason recorded for it in proofs/wp/unproved.json (a goal
-without a recorded reason says so), and so is every public function whose prototype carries an
-ACSL contract but whose definition is not in the sources ("not_in_run": its contract is stated,
-not proved). "ok" is true only when every goal is proved and no public contract is left out.
+Frama-C sessions over the given sources (one, or --jobs sessions over shards of them, run at
+once: WP builds its goals on one core per session, which is most of a replay from the cache)
+prove every contract, loop annotation, RTE guard and lemma that WP can see. A goal that several
+shards generate (the static helpers of pg_math.h, the lemmas) counts once per shard. The result
+lists, per function, the goals proved over the goals generated, the provers that proved them and
+the summed prover time; every goal that is not proved is listed by name with the reason recorded
+for it in proofs/wp/unproved.json (a goal without a recorded reason says so), and so is every
+public function whose prototype carries an ACSL contract but whose definition is not in the
+sources ("not_in_run": its contract is stated, not proved). "ok" is true only when every goal is
+proved and no public contract is left out.
 
 Usage (from proofs/frama.mk):
   run_wp.py --frama-c frama-c --out build/frama --model Typed+float --result proofs/results/wp.json
@@ -66,50 +69,51 @@ def function_of(goal: str, functions: list[str]) -> str:
     return best or "(global)"
 
 
-def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--frama-c", default="frama-c")
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--model", required=True)
-    ap.add_argument("--result", required=True)
-    ap.add_argument("--cpp", required=True)
-    ap.add_argument("--wp-opts", required=True)
-    ap.add_argument("--sources", nargs="+", required=True)
-    args = ap.parse_args(argv)
+def shard_sources(sources: list[str], jobs: int) -> list[list[str]]:
+    """The sources in at most `jobs` shards of about equal size (bytes, largest first into the
+    lightest shard), each in the given order."""
+    jobs = max(1, min(jobs, len(sources)))
+    loads = [0] * jobs
+    owner: dict[str, int] = {}
+    for src in sorted(sources, key=lambda f: -Path(f).stat().st_size):
+        k = loads.index(min(loads))
+        owner[src] = k
+        loads[k] += Path(src).stat().st_size
+    return [[f for f in sources if owner[f] == k] for k in range(jobs) if k in owner.values()]
 
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    tag = args.model.replace("+", "-").lower()
-    report = out / f"wp-{tag}.report.json"
-    log = out / f"wp-{tag}.log"
-    model = args.model
-    wp_opts = shlex.split(args.wp_opts)
-    if "+nat" not in model:
-        # unsigned arithmetic as mathematical integers, with RTE guards against unsigned
-        # overflow (-warn-unsigned-overflow) so that the +nat model stays sound
-        model = model + "+nat"
-    cmd = ([args.frama_c] + shlex.split(args.cpp) + args.sources + wp_opts
-           + ["-wp-model", model, "-warn-unsigned-overflow", "-wp-report-json", str(report)])
-    t0 = time.monotonic()
-    with log.open("w") as logf:  # streamed, so that a long run can be watched
-        proc = subprocess.run(cmd, stdout=logf, stderr=subprocess.STDOUT, text=True)
-    wall = time.monotonic() - t0
-    proc.stdout = log.read_text()
 
-    version = subprocess.run([args.frama_c, "-version"], stdout=subprocess.PIPE,
-                             text=True).stdout.strip()
-    reasons = json.loads((HERE / "unproved.json").read_text()) if (HERE / "unproved.json").exists() else {}
-    not_run_reasons = reasons.get("_not_in_run", {})
-    reasons = {k: v for k, v in reasons.items() if not k.startswith("_")}
+def par_of(opts: list[str]) -> int:
+    """The value of -wp-par in opts (1 if absent)."""
+    return int(opts[opts.index("-wp-par") + 1]) if "-wp-par" in opts else 1
 
-    functions: list[str] = []
-    if report.exists():
-        data = json.loads(report.read_text())
-        functions = sorted(data.get("wp:functions", {}).keys())
 
+def with_par(opts: list[str], par: int) -> list[str]:
+    """opts with -wp-par set to par."""
+    if "-wp-par" not in opts:
+        return opts + ["-wp-par", str(par)]
+    k = opts.index("-wp-par")
+    return opts[:k + 1] + [str(par)] + opts[k + 2:]
+
+
+def fct_timeouts_for(opts: list[str], sources: list[str]) -> list[str]:
+    """opts with -wp-fct-timeout keeping only the functions defined in sources (WP refuses a
+    function it does not know), or without the option if none is."""
+    if "-wp-fct-timeout" not in opts:
+        return opts
+    k = opts.index("-wp-fct-timeout")
+    text = "\n".join(Path(f).read_text() for f in sources)
+    kept = [e for e in opts[k + 1].split(",")
+            if re.search(rf"(?m)^[A-Za-z_][^;\n]*\b{re.escape(e.split(':')[0])}\s*\([^;]*$", text)]
+    rest = opts[:k] + opts[k + 2:]
+    return rest + ["-wp-fct-timeout", ",".join(kept)] if kept else rest
+
+
+def parse_goals(log: str) -> dict[str, dict]:
+    """Goal name -> status, prover, summed prover time (and the provers tried, if unproved)
+    from a WP log."""
     goals: dict[str, dict] = {}
     pending_failed: str | None = None
-    for line in proc.stdout.splitlines():
+    for line in log.splitlines():
         m = GOAL_RE.match(line)
         if m:
             g = goals.setdefault(m.group("goal"), {"status": "Unknown", "prover": "", "time": 0.0})
@@ -130,11 +134,76 @@ def main(argv: list[str]) -> int:
             g.setdefault("tried", []).append(f"{m.group('prover')}: {m.group('status')}")
             continue
         pending_failed = None
+    return goals
+
+
+def main(argv: list[str]) -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--frama-c", default="frama-c")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--model", required=True)
+    ap.add_argument("--result", required=True)
+    ap.add_argument("--cpp", required=True)
+    ap.add_argument("--wp-opts", required=True)
+    ap.add_argument("--sources", nargs="+", required=True)
+    ap.add_argument("--jobs", type=int, default=int(os.environ.get("PG_WP_JOBS", "1")),
+                    help="Frama-C sessions at once, each over a shard of the sources")
+    args = ap.parse_args(argv)
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    tag = args.model.replace("+", "-").lower()
+    model = args.model
+    wp_opts = shlex.split(args.wp_opts)
+    if "+nat" not in model:
+        # unsigned arithmetic as mathematical integers, with RTE guards against unsigned
+        # overflow (-warn-unsigned-overflow) so that the +nat model stays sound
+        model = model + "+nat"
+    shards = shard_sources(args.sources, args.jobs)
+    if len(shards) > 1:
+        # the prover processes are shared out between the sessions
+        wp_opts = with_par(wp_opts, max(1, par_of(wp_opts) // len(shards)))
+    runs = []
+    for i, shard in enumerate(shards):
+        suffix = "" if len(shards) == 1 else f"-{i + 1}"
+        report = out / f"wp-{tag}{suffix}.report.json"
+        cmd = ([args.frama_c] + shlex.split(args.cpp) + shard + fct_timeouts_for(wp_opts, shard)
+               + ["-wp-model", model, "-warn-unsigned-overflow", "-wp-report-json", str(report)])
+        runs.append({"cmd": cmd, "report": report, "log": out / f"wp-{tag}{suffix}.log"})
+    t0 = time.monotonic()
+    procs = []
+    for r in runs:  # logs streamed, so that a long run can be watched
+        r["logf"] = r["log"].open("w")
+        procs.append(subprocess.Popen(r["cmd"], stdout=r["logf"], stderr=subprocess.STDOUT,
+                                      text=True))
+    returncode = 0
+    for r, proc in zip(runs, procs):
+        returncode = returncode or proc.wait()
+        r["logf"].close()
+    wall = time.monotonic() - t0
+
+    version = subprocess.run([args.frama_c, "-version"], stdout=subprocess.PIPE,
+                             text=True).stdout.strip()
+    reasons = json.loads((HERE / "unproved.json").read_text()) if (HERE / "unproved.json").exists() else {}
+    not_run_reasons = reasons.get("_not_in_run", {})
+    reasons = {k: v for k, v in reasons.items() if not k.startswith("_")}
+
+    functions: list[str] = []
+    goals: dict[tuple[int, str], dict] = {}
+    for i, r in enumerate(runs):
+        shard_functions: list[str] = []
+        if r["report"].exists():
+            data = json.loads(r["report"].read_text())
+            shard_functions = sorted(data.get("wp:functions", {}).keys())
+        functions = sorted(set(functions) | set(shard_functions))
+        for name, g in parse_goals(r["log"].read_text()).items():
+            g["function"] = function_of(name, shard_functions)
+            goals[(i, name)] = g
 
     per_fn: dict[str, dict] = {}
     unproved = []
-    for name, g in sorted(goals.items()):
-        fn = function_of(name, functions)
+    for (_, name), g in sorted(goals.items()):
+        fn = g["function"]
         item = per_fn.setdefault(fn, {"name": fn, "goals_proved": 0, "goals_total": 0,
                                       "provers": {}, "prover_time_s": 0.0})
         item["goals_total"] += 1
@@ -169,20 +238,20 @@ def main(argv: list[str]) -> int:
     unexplained += [n for n in not_in_run if n["reason"].startswith("no reason recorded")]
     # ok: nothing unproved without a recorded reason, no stale reason (strict: nothing unproved,
     # and every public contract in the run)
-    ok = (proc.returncode == 0 and total > 0 and not unexplained and not stale
+    ok = (returncode == 0 and total > 0 and not unexplained and not stale
           and ((proved == total and not not_in_run) or not strict))
     result = {
         "tool": "frama-c-wp" if "real" not in args.model else "frama-c-wp-real",
         "version": version,
         "generated": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
-        "command": " ".join(shlex.quote(c) for c in cmd),
+        "command": " & ".join(" ".join(shlex.quote(c) for c in r["cmd"]) for r in runs),
         "model": args.model + ("" if "real" in args.model else " (IEEE-754 doubles)"),
         "ok": ok,
         "summary": {"goals_proved": proved, "goals_total": total,
                     "goals_not_proved": total - proved,
                     "not_proved_without_reason": len(unexplained),
                     "functions": len(items), "public_contracts_not_in_run": len(not_in_run),
-                    "wall_time_s": round(wall, 1)},
+                    "sessions": len(runs), "wall_time_s": round(wall, 1)},
         "gate": ("strict: every goal proved and every public contract in the run" if strict else
                  "every goal proved, or not proved with its reason in proofs/wp/unproved.json"),
         "stale_reasons": stale,
@@ -190,11 +259,13 @@ def main(argv: list[str]) -> int:
         "unproved": unproved,
         "not_in_run": not_in_run,
     }
-    if proc.returncode != 0:
-        result["error"] = f"frama-c exited with {proc.returncode}; see {log}"
+    if returncode != 0:
+        result["error"] = (f"frama-c exited with {returncode}; see "
+                           + ", ".join(str(r["log"]) for r in runs))
     Path(args.result).write_text(json.dumps(result, indent=2) + "\n")
     print(f"{result['tool']}: {proved} / {total} goals proved ({args.model}), "
-          f"{len(unproved)} not proved, {wall:.0f} s; log {log}")
+          f"{len(unproved)} not proved, {wall:.0f} s, {len(runs)} session(s); log "
+          + ", ".join(str(r["log"]) for r in runs))
     for u in unproved:
         print(f"  NOT PROVED {u['goal']}: {u['reason']}")
     for n in not_in_run:
