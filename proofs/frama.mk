@@ -57,8 +57,9 @@ PG_EVA_JOBS ?= 2
 export PG_EVA_JOBS
 
 # Both are gated: Eva (0 alarms, 2.5 to 5 min on one core) and WP replayed from the committed
-# cache (about 15 min). WP still has unproved goals (each listed with its reason in wp.json), so
-# proofs-wp fails and with it make proofs; .ci/run reports that status without hiding it.
+# cache (about 15 min in two sessions). WP proves every goal of its run but pg_step's contract is
+# not in the run (listed in wp.json with its reason), so proofs-wp fails and with it make proofs;
+# .ci/run reports that status without hiding it.
 PROOF_TARGETS += proofs-eva proofs-wp
 
 .PHONY: proofs-eva proofs-wp proofs-wp-real proofs-frama-clean
