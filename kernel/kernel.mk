@@ -21,7 +21,17 @@ LIB_SHARED := $(BUILD)/lib/libphaseguard.so
 # symbols the kernel may not pull in: no heap, no stdio, no exit
 PG_FORBIDDEN := malloc calloc realloc free printf fprintf sprintf snprintf puts putchar exit abort
 
-$(BUILD)/kernel/%.o: kernel/src/%.c $(KERNEL_HDR)
+# the compiler and flags the objects were built with, rewritten only when they change: a new CC
+# or PG_OPT (make bench PG_OPT=...) rebuilds the objects instead of reusing the former build
+PG_FLAGS_STAMP := $(BUILD)/kernel/flags.txt
+$(PG_FLAGS_STAMP): pg-flags-check
+	@mkdir -p $(dir $@)
+	@echo '$(CC) $(PG_CFLAGS)' | cmp -s - $@ || echo '$(CC) $(PG_CFLAGS)' > $@
+
+.PHONY: pg-flags-check
+pg-flags-check:
+
+$(BUILD)/kernel/%.o: kernel/src/%.c $(KERNEL_HDR) $(PG_FLAGS_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(PG_CFLAGS) '-DPG_BUILD_FLAGS="$(CC) $(PG_FLAGS_STR)"' -c $< -o $@
 
