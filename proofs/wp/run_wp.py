@@ -178,7 +178,8 @@ def main(argv: list[str]) -> int:
                                       text=True))
     returncode = 0
     for r, proc in zip(runs, procs):
-        returncode = returncode or proc.wait()
+        rc = proc.wait()  # every session is waited for, whatever an earlier one returned
+        returncode = returncode or rc
         r["logf"].close()
     wall = time.monotonic() - t0
 
