@@ -109,6 +109,13 @@ PgStatus pg_status_worse(PgStatus a, PgStatus b);
 
 /* Records a fault in *out: sets the fault bit, and the status, field and index if it is the
  * first fault. */
+/*@ requires valid: \valid(out);
+    requires bad: status != PG_OK;
+    exits never: \false;
+    assigns out->faults, out->status, out->bad_field, out->bad_index;
+    ensures first: \old(out->status) == PG_OK ==> out->status == status;
+    ensures kept: \old(out->status) != PG_OK ==> out->status == \old(out->status);
+ */
 void pg_fault_record(PgOutput* out, uint32_t field, int32_t index, PgStatus status);
 
 /* The pair of a law no pair decided: no robot point, no keypoint (pg_step_checks.c). */
@@ -126,6 +133,16 @@ extern const PgPair pg_pair_none;
 PgPhase pg_phase_advance_valid(const PgConfig* cfg, const PgPhase* state, double omega_target);
 
 /* Checks counts and every measurement of *in against cfg (valid); records faults in *out. */
+/*@ requires valid: \valid_read(cfg) && \valid_read(in) && \valid(out);
+    requires sep: \separated(out, cfg) && \separated(out, in);
+    requires window: 1 <= cfg->window_n <= PG_MAX_WINDOW;
+    requires clean: out->status == PG_OK;
+    exits never: \false;
+    assigns out->faults, out->status, out->bad_field, out->bad_index;
+    ensures codes: out->status == PG_OK || out->status == PG_ERR_COUNT ||
+                   pg_meas_status(out->status) || out->status == PG_ERR_STALE;
+    ensures ok: out->status == PG_OK ==> pg_input_ok(cfg, in);
+ */
 void pg_input_check(const PgConfig* cfg, const PgInput* in, PgOutput* out);
 
 /* pg_step before the laws (pg_step_checks.c): writes the fail-safe output, then checks NULL
@@ -133,10 +150,55 @@ void pg_input_check(const PgConfig* cfg, const PgInput* in, PgOutput* out);
  * early returns (docs/semantics.md section 6). PG_OK when the laws are to run; else the fault's
  * status, with *out complete (the fail-safe output and, where the limiter can run, the braking
  * phase). */
+/*@ requires valid: out == \null || \valid(out);
+    requires valid_in: (cfg == \null || \valid_read(cfg)) && (in == \null || \valid_read(in));
+    requires sep: out == \null || ((cfg == \null || \separated(out, cfg)) &&
+                                    (in == \null || \separated(out, in)));
+    exits never: \false;
+    assigns *out, errno;
+    behavior null_out:
+      assumes out == \null;
+      assigns \nothing;
+      ensures status: \result == PG_ERR_NULL;
+    behavior null_in:
+      assumes out != \null && (cfg == \null || in == \null);
+      ensures status: \result == PG_ERR_NULL && out->status == PG_ERR_NULL;
+      ensures failsafe: pg_is_one(out->gamma) && pg_is_zero(out->omega_star);
+    behavior bad_config:
+      assumes out != \null && cfg != \null && in != \null && !pg_valid_config(cfg);
+      ensures status: \result == out->status &&
+                      PG_ERR_CFG_KAPPA_IN <= \result <= PG_ERR_CFG_PHASE_MODE;
+      ensures failsafe: pg_is_one(out->gamma) && pg_is_zero(out->omega_star);
+    behavior bad_phase:
+      assumes out != \null && cfg != \null && in != \null && pg_valid_config(cfg);
+      assumes !pg_phase_ok(cfg, &in->phase);
+      ensures status: \result == PG_ERR_PHASE_STATE && out->status == PG_ERR_PHASE_STATE;
+      ensures failsafe: pg_is_one(out->gamma) && pg_is_zero(out->omega_star);
+    behavior checked:
+      assumes out != \null && cfg != \null && in != \null && pg_valid_config(cfg);
+      assumes pg_phase_ok(cfg, &in->phase);
+      ensures status: \result == out->status;
+      ensures failsafe: pg_is_one(out->gamma) && pg_is_one(out->gamma_io) &&
+                        pg_is_one(out->gamma_pw) && pg_is_one(out->gamma_ssm) &&
+                        pg_is_one(out->gamma_rsz) && pg_is_one(out->gamma_fused);
+      ensures input: \result == PG_OK ==> pg_input_ok(cfg, in);
+      ensures braked: \result != PG_OK ==> (pg_in(out->omega_star, (double)0.0, cfg->omega) &&
+                                            pg_unit(out->phase.phi));
+    complete behaviors;
+    disjoint behaviors;
+ */
 PgStatus pg_step_checks(const PgConfig* cfg, const PgInput* in, PgOutput* out);
 
 /* pg_step after the laws (out->gamma set, everything checked): the target rate, the limited
  * phase advance and Omega*. */
+/*@ requires valid: \valid_read(cfg) && \valid_read(in) && \valid(out);
+    requires sep: \separated(out, cfg) && \separated(out, in);
+    requires checked: pg_valid_config(cfg) && pg_phase_ok(cfg, &in->phase);
+    exits never: \false;
+    assigns out->omega_target, out->phase, out->omega_star, errno;
+    ensures omega: pg_in(out->omega_star, (double)0.0, cfg->omega);
+    ensures phase: pg_unit(out->phase.phi);
+ */
 void pg_step_advance(const PgConfig* cfg, const PgInput* in, PgOutput* out);
 
 #endif /* PHASEGUARD_PG_INTERNAL_H */

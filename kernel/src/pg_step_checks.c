@@ -10,6 +10,15 @@
 const PgPair pg_pair_none = {-1, -1};
 
 /* The conservative output every public entry writes first: gamma = 1 for every law, at rest. */
+/*@ requires valid: \valid(out);
+    exits never: \false;
+    assigns *out;
+    ensures status: out->status == PG_OK;
+    ensures failsafe: pg_is_one(out->gamma) && pg_is_one(out->gamma_io) &&
+                      pg_is_one(out->gamma_pw) && pg_is_one(out->gamma_ssm) &&
+                      pg_is_one(out->gamma_rsz) && pg_is_one(out->gamma_fused);
+    ensures at_rest: pg_is_zero(out->omega_star);
+ */
 static void output_failsafe(PgOutput* out)
 {
     out->status = PG_OK;
@@ -36,32 +45,42 @@ static void output_failsafe(PgOutput* out)
 
 PgStatus pg_step_checks(const PgConfig* cfg, const PgInput* in, PgOutput* out)
 {
-    PgStatus st = PG_OK;
+    PgStatus cfg_st = PG_ERR_NULL;
+    PgStatus phase_st = PG_ERR_NULL;
     if (out == NULL) {
         return PG_ERR_NULL;
+    }
+    /* configuration, then phase state, judged before *out is written (they read only *cfg and
+     * *in): without them the limiter cannot run, so a fault in either stops at once */
+    if ((cfg != NULL) && (in != NULL)) {
+        cfg_st = pg_config_validate(cfg);
+        if (cfg_st == PG_OK) {
+            phase_st = pg_phase_check(cfg, &in->phase);
+        }
     }
     output_failsafe(out);
     if ((cfg == NULL) || (in == NULL)) {
         pg_fault_record(out, PG_FAULT_NULL, -1, PG_ERR_NULL);
         return out->status;
     }
-    /* configuration, then phase state: without them the limiter cannot run, so stop at once */
-    st = pg_config_validate(cfg);
-    if (st != PG_OK) {
-        pg_fault_record(out, PG_FAULT_CONFIG, -1, st);
+    if (cfg_st != PG_OK) {
+        pg_fault_record(out, PG_FAULT_CONFIG, -1, cfg_st);
         out->phase = pg_phase_make(in->phase.phi, 0.0);
         return out->status;
     }
-    if (pg_phase_check(cfg, &in->phase) != PG_OK) {
+    if (phase_st != PG_OK) {
         pg_fault_record(out, PG_FAULT_PHASE, -1, PG_ERR_PHASE_STATE);
         out->phase = pg_phase_make(in->phase.phi, 0.0);
         return out->status;
     }
+    /*@ assert limiter_ready: pg_phase_cfg_ok(cfg) && pg_phase_ok(cfg, &in->phase); */
     /* measurements: a fault brakes through the limiter with gamma = 1 */
     pg_input_check(cfg, in, out);
+    /*@ assert limiter_kept: pg_phase_cfg_ok(cfg) && pg_phase_ok(cfg, &in->phase); */
     if (out->status != PG_OK) {
-        out->phase = pg_phase_advance_valid(cfg, &in->phase, 0.0);
-        out->omega_star = out->phase.omega;
+        const PgPhase next = pg_phase_advance_valid(cfg, &in->phase, 0.0);
+        out->phase = next;
+        out->omega_star = next.omega;
         return out->status;
     }
     return PG_OK;
@@ -69,7 +88,9 @@ PgStatus pg_step_checks(const PgConfig* cfg, const PgInput* in, PgOutput* out)
 
 void pg_step_advance(const PgConfig* cfg, const PgInput* in, PgOutput* out)
 {
-    out->omega_target = (1.0 - out->gamma) * cfg->omega;
-    out->phase = pg_phase_advance_valid(cfg, &in->phase, out->omega_target);
-    out->omega_star = out->phase.omega;
+    const double omega_target = (1.0 - out->gamma) * cfg->omega;
+    const PgPhase next = pg_phase_advance_valid(cfg, &in->phase, omega_target);
+    out->omega_target = omega_target;
+    out->phase = next;
+    out->omega_star = next.omega;
 }

@@ -172,6 +172,43 @@ extern double fabs(double x);
   predicate pg_samples_finite(double (*s)[3], integer n) =
     \forall integer i; 0 <= i < n ==> pg_vec_finite(&s[i][0]);
 
+  // ---- input: what pg_input_check() accepts for a valid configuration -------------------------
+  // counts within capacity and fitting the configured laws
+  predicate pg_counts_ok(PgConfig *c, PgInput *in) =
+    1 <= in->n_robot <= PG_MAX_ROBOT_POINTS && in->n_human <= PG_MAX_KEYPOINTS &&
+    in->n_window_points <= in->n_robot &&
+    ((c->law == PG_LAW_FUSED && \lt_double((double)0.0, c->beta_pw)) ==> 1 <= in->n_window_points);
+
+  // robot point r: position and intended velocity within their limits
+  predicate pg_robot_ok(PgInput *in, integer r) =
+    pg_vec_mag(&in->robot_pos[r][0], (double)PG_LIMIT_POSITION) &&
+    pg_vec_mag(&in->robot_vel[r][0], (double)PG_LIMIT_SPEED);
+
+  // the window samples 0 .. n - 1 of robot point r (the count is an argument, not read from
+  // the configuration, so that a write elsewhere leaves the predicate's memory untouched)
+  predicate pg_window_row_ok(PgInput *in, integer r, integer n) =
+    pg_samples_ok(&in->window[r][0], n);
+
+  // keypoint h: position, radius, age (not stale) and, where measured, velocity
+  predicate pg_keypoint_ok(PgConfig *c, PgInput *in, integer h) =
+    pg_vec_mag(&in->human_pos[h][0], (double)PG_LIMIT_POSITION) &&
+    pg_in(in->human_radius[h], (double)0.0, (double)PG_LIMIT_RADIUS) &&
+    pg_in(in->human_age[h], (double)0.0, (double)PG_LIMIT_AGE) &&
+    !\lt_double(c->max_age, in->human_age[h]) &&
+    in->human_has_vel[h] <= 1 &&
+    (in->human_has_vel[h] == 1 ==> pg_vec_mag(&in->human_vel[h][0], (double)PG_LIMIT_SPEED));
+
+  predicate pg_robots_ok(PgInput *in, integer n) =
+    \forall integer r; 0 <= r < n ==> pg_robot_ok(in, r);
+  predicate pg_windows_ok(PgInput *in, integer rows, integer n) =
+    \forall integer r; 0 <= r < rows ==> pg_window_row_ok(in, r, n);
+  predicate pg_keypoints_ok(PgConfig *c, PgInput *in, integer n) =
+    \forall integer h; 0 <= h < n ==> pg_keypoint_ok(c, in, h);
+
+  predicate pg_input_ok(PgConfig *c, PgInput *in) =
+    pg_counts_ok(c, in) && pg_robots_ok(in, in->n_robot) &&
+    pg_windows_ok(in, in->n_window_points, c->window_n + 1) && pg_keypoints_ok(c, in, in->n_human);
+
   // a measurement status
   predicate pg_meas_status(integer st) =
     st == PG_OK || st == PG_ERR_NONFINITE || st == PG_ERR_RANGE;
