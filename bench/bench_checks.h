@@ -8,11 +8,13 @@
 
 #include "phaseguard/phaseguard.h"
 
-/* Before the laws: the fail-safe output, the NULL checks, pg_config_validate, pg_phase_check and
- * pg_input_check, with pg_step's early returns. Returns PG_OK when the laws are to run. */
+/* Before the laws: the NULL checks, pg_config_validate, pg_phase_check and the input check, and
+ * on a fault the fail-safe output naming it, with pg_step's early returns. Returns PG_OK when the
+ * laws are to run. */
 PgStatus pg_bench_checks_before(const PgConfig* cfg, const PgInput* in, PgOutput* out);
 
-/* After the laws (out->gamma set): the phase-rate limiter and the phase, as pg_step ends. */
+/* After the laws (out->gamma set): the status, the phase-rate limiter and the phase, as pg_step
+ * ends. */
 void pg_bench_checks_after(const PgConfig* cfg, const PgInput* in, PgOutput* out);
 
 #endif

@@ -362,6 +362,15 @@ static int all_good(const PgConfig* cfg, const PgInput* in)
     return (good == 1u) ? 1 : 0;
 }
 
+int pg_input_good(const PgConfig* cfg, const PgInput* in)
+{
+    int good = 0;
+    if ((counts_ok(cfg, in) != 0) && (all_good(cfg, in) != 0)) {
+        good = 1;
+    }
+    return good;
+}
+
 void pg_input_check(const PgConfig* cfg, const PgInput* in, PgOutput* out)
 {
     /* counts bound every loop below, so they come first and stop the check */

@@ -132,6 +132,17 @@ extern const PgPair pg_pair_none;
  */
 PgPhase pg_phase_advance_valid(const PgConfig* cfg, const PgPhase* state, double omega_target);
 
+/* 1 when the counts and every measurement of *in pass pg_input_check for cfg (valid): the same
+ * checks, judged without naming a fault and without writing anything. */
+/*@ requires valid: \valid_read(cfg) && \valid_read(in);
+    requires window: 1 <= cfg->window_n <= PG_MAX_WINDOW;
+    exits never: \false;
+    assigns \nothing;
+    ensures flag: \result == 0 || \result == 1;
+    ensures good: \result == 1 ==> pg_input_ok(cfg, in);
+ */
+int pg_input_good(const PgConfig* cfg, const PgInput* in);
+
 /* Checks counts and every measurement of *in against cfg (valid); records faults in *out. */
 /*@ requires valid: \valid_read(cfg) && \valid_read(in) && \valid(out);
     requires sep: \separated(out, cfg) && \separated(out, in);
@@ -145,11 +156,22 @@ PgPhase pg_phase_advance_valid(const PgConfig* cfg, const PgPhase* state, double
  */
 void pg_input_check(const PgConfig* cfg, const PgInput* in, PgOutput* out);
 
-/* pg_step before the laws (pg_step_checks.c): writes the fail-safe output, then checks NULL
- * pointers, the configuration, the phase state and the input, in that order, with pg_step's
- * early returns (docs/semantics.md section 6). PG_OK when the laws are to run; else the fault's
- * status, with *out complete (the fail-safe output and, where the limiter can run, the braking
- * phase). */
+/* 1 when pg_step's laws may run: cfg and in not NULL, the configuration valid, the phase state
+ * and every measurement within range (pg_step_checks.c). Writes nothing. */
+/*@ requires valid_in: (cfg == \null || \valid_read(cfg)) && (in == \null || \valid_read(in));
+    exits never: \false;
+    assigns \nothing;
+    ensures flag: \result == 0 || \result == 1;
+    ensures ready: \result == 1 ==> (cfg != \null && in != \null && pg_valid_config(cfg) &&
+                                     pg_phase_ok(cfg, &in->phase) && pg_input_ok(cfg, in));
+ */
+int pg_step_ready(const PgConfig* cfg, const PgInput* in);
+
+/* pg_step's fault path (pg_step_checks.c): judges the configuration and the phase state, writes
+ * the fail-safe output, then names the first fault of the NULL pointers, the configuration, the
+ * phase state and the input, in that order (docs/semantics.md section 6). The fault's status,
+ * with *out complete (the fail-safe output and, where the limiter can run, the braking phase);
+ * PG_OK, with the fail-safe output, if it finds none. */
 /*@ requires valid: out == \null || \valid(out);
     requires valid_in: (cfg == \null || \valid_read(cfg)) && (in == \null || \valid_read(in));
     requires sep: out == \null || ((cfg == \null || \separated(out, cfg)) &&
@@ -182,20 +204,21 @@ void pg_input_check(const PgConfig* cfg, const PgInput* in, PgOutput* out);
                         pg_is_one(out->gamma_pw) && pg_is_one(out->gamma_ssm) &&
                         pg_is_one(out->gamma_rsz) && pg_is_one(out->gamma_fused);
       ensures input: \result == PG_OK ==> pg_input_ok(cfg, in);
-      ensures braked: \result != PG_OK ==> (pg_in(out->omega_star, (double)0.0, cfg->omega) &&
-                                            pg_unit(out->phase.phi));
+      ensures braked: pg_in(out->omega_star, (double)0.0, cfg->omega) && pg_unit(out->phase.phi);
     complete behaviors;
     disjoint behaviors;
  */
 PgStatus pg_step_checks(const PgConfig* cfg, const PgInput* in, PgOutput* out);
 
-/* pg_step after the laws (out->gamma set, everything checked): the target rate, the limited
- * phase advance and Omega*. */
+/* pg_step after the laws (out->gamma set, everything checked): the status of a tick without a
+ * fault, the target rate, the limited phase advance and Omega*. */
 /*@ requires valid: \valid_read(cfg) && \valid_read(in) && \valid(out);
     requires sep: \separated(out, cfg) && \separated(out, in);
-    requires checked: pg_valid_config(cfg) && pg_phase_ok(cfg, &in->phase);
+    requires checked: pg_phase_cfg_ok(cfg) && pg_phase_ok(cfg, &in->phase);
     exits never: \false;
-    assigns out->omega_target, out->phase, out->omega_star, errno;
+    assigns out->status, out->faults, out->bad_field, out->bad_index, out->omega_target,
+            out->phase, out->omega_star, errno;
+    ensures status: out->status == PG_OK;
     ensures omega: pg_in(out->omega_star, (double)0.0, cfg->omega);
     ensures phase: pg_unit(out->phase.phi);
  */

@@ -1,6 +1,7 @@
 /* phaseguard: the parts of one tick around the laws, shared by pg_step and the benchmark that
- * times the CasADi-generated laws with exactly this work (bench/bench_checks.h): the fail-safe
- * output, the checks with their early returns, and the phase advance at the end. */
+ * times the CasADi-generated laws with exactly this work (bench/bench_checks.h): the checks
+ * (pg_step_ready, which writes nothing, and pg_step_checks, which writes the fail-safe output and
+ * names the fault), and the status and phase advance at the end. */
 #include <stddef.h>
 
 #include "phaseguard/pg_config.h"
@@ -9,7 +10,7 @@
 
 const PgPair pg_pair_none = {-1, -1};
 
-/* The conservative output every public entry writes first: gamma = 1 for every law, at rest. */
+/* The conservative output of a tick with a fault: gamma = 1 for every law, at rest. */
 /*@ requires valid: \valid(out);
     exits never: \false;
     assigns *out;
@@ -17,7 +18,7 @@ const PgPair pg_pair_none = {-1, -1};
     ensures failsafe: pg_is_one(out->gamma) && pg_is_one(out->gamma_io) &&
                       pg_is_one(out->gamma_pw) && pg_is_one(out->gamma_ssm) &&
                       pg_is_one(out->gamma_rsz) && pg_is_one(out->gamma_fused);
-    ensures at_rest: pg_is_zero(out->omega_star);
+    ensures at_rest: pg_is_zero(out->omega_star) && pg_unit(out->phase.phi);
  */
 static void output_failsafe(PgOutput* out)
 {
@@ -83,13 +84,28 @@ PgStatus pg_step_checks(const PgConfig* cfg, const PgInput* in, PgOutput* out)
         out->omega_star = next.omega;
         return out->status;
     }
+    /*@ assert at_rest: pg_in(out->omega_star, (double)0.0, cfg->omega) && pg_unit(out->phase.phi); */
     return PG_OK;
+}
+
+int pg_step_ready(const PgConfig* cfg, const PgInput* in)
+{
+    int ready = 0;
+    if ((cfg != NULL) && (in != NULL) && (pg_config_validate(cfg) == PG_OK) &&
+        (pg_phase_check(cfg, &in->phase) == PG_OK) && (pg_input_good(cfg, in) != 0)) {
+        ready = 1;
+    }
+    return ready;
 }
 
 void pg_step_advance(const PgConfig* cfg, const PgInput* in, PgOutput* out)
 {
     const double omega_target = (1.0 - out->gamma) * cfg->omega;
     const PgPhase next = pg_phase_advance_valid(cfg, &in->phase, omega_target);
+    out->status = PG_OK;
+    out->faults = 0u;
+    out->bad_field = 0u;
+    out->bad_index = -1;
     out->omega_target = omega_target;
     out->phase = next;
     out->omega_star = next.omega;

@@ -95,17 +95,29 @@ def with_par(opts: list[str], par: int) -> list[str]:
     return opts[:k + 1] + [str(par)] + opts[k + 2:]
 
 
-def fct_timeouts_for(opts: list[str], sources: list[str]) -> list[str]:
-    """opts with -wp-fct-timeout keeping only the functions defined in sources (WP refuses a
-    function it does not know), or without the option if none is."""
-    if "-wp-fct-timeout" not in opts:
+def fct_option_for(opts: list[str], flag: str, sources: list[str]) -> list[str]:
+    """opts with the per-function option flag (-wp-fct-timeout, -wp-skip-fct) keeping only the
+    functions defined in sources (WP refuses a function it does not know), or without the
+    option if none is."""
+    if flag not in opts:
         return opts
-    k = opts.index("-wp-fct-timeout")
+    k = opts.index(flag)
     text = "\n".join(Path(f).read_text() for f in sources)
     kept = [e for e in opts[k + 1].split(",")
             if re.search(rf"(?m)^[A-Za-z_][^;\n]*\b{re.escape(e.split(':')[0])}\s*\([^;]*$", text)]
     rest = opts[:k] + opts[k + 2:]
-    return rest + ["-wp-fct-timeout", ",".join(kept)] if kept else rest
+    return rest + [flag, ",".join(kept)] if kept else rest
+
+
+def fct_timeouts_for(opts: list[str], sources: list[str]) -> list[str]:
+    """opts with -wp-fct-timeout and -wp-skip-fct for the functions defined in sources."""
+    return fct_option_for(fct_option_for(opts, "-wp-fct-timeout", sources), "-wp-skip-fct",
+                          sources)
+
+
+def skipped_functions(opts: list[str]) -> list[str]:
+    """The functions of -wp-skip-fct: in the sources, but their contracts are not proved."""
+    return sorted(opts[opts.index("-wp-skip-fct") + 1].split(",")) if "-wp-skip-fct" in opts else []
 
 
 def parse_goals(log: str) -> dict[str, dict]:
@@ -229,6 +241,10 @@ def main(argv: list[str]) -> int:
     headers = sorted((HERE.parent.parent / "kernel" / "include" / "phaseguard").glob("*.h"))
     not_in_run = [{"function": f, "reason": not_run_reasons.get(f, "no reason recorded: investigate")}
                   for f in contracted_functions(headers) if functions and f not in functions]
+    # functions in the sources that the run skips (-wp-skip-fct): their contracts are stated only
+    not_in_run += [{"function": f, "skipped": True,
+                    "reason": not_run_reasons.get(f, "no reason recorded: investigate")}
+                   for f in skipped_functions(wp_opts)]
 
     proved = sum(i["goals_proved"] for i in items)
     total = sum(i["goals_total"] for i in items)
@@ -251,9 +267,9 @@ def main(argv: list[str]) -> int:
         "summary": {"goals_proved": proved, "goals_total": total,
                     "goals_not_proved": total - proved,
                     "not_proved_without_reason": len(unexplained),
-                    "functions": len(items), "public_contracts_not_in_run": len(not_in_run),
+                    "functions": len(items), "contracts_not_in_run": len(not_in_run),
                     "sessions": len(runs), "wall_time_s": round(wall, 1)},
-        "gate": ("strict: every goal proved and every public contract in the run" if strict else
+        "gate": ("strict: every goal proved and every contract in the run" if strict else
                  "every goal proved, or not proved with its reason in proofs/wp/unproved.json"),
         "stale_reasons": stale,
         "items": items,

@@ -362,6 +362,23 @@ static void skipping_edges(void)
     TC_CHECK(out.gamma_ssm > 0.0 && out.pair_ssm.human == 0, "gamma_ssm %.17g, pair %d",
              out.gamma_ssm, (int)out.pair_ssm.human);
     (void)tc_end();
+
+    tc_begin("step skipping: only fast keypoints near a fast robot point, slow deceleration");
+    /* the shared constants' reach (v^2 / 2a) is then far beyond 1e3 m, where no keypoint of
+     * theirs is: gamma_ssm comes from the fast keypoint alone, as in the plain scan */
+    edge_tick(&cfg, &g_in, 1u, 2u);
+    cfg.ssm_deceleration = 1.0e-3;
+    TC_CHECK(pg_config_validate(&cfg) == PG_OK, "config");
+    g_in.robot_vel[0][0] = 60.0;
+    g_in.human_pos[0][0] = 8.0;
+    g_in.human_has_vel[0] = 1u;
+    g_in.human_vel[0][0] = -5.0; /* faster than ssm_human_speed: constants of its own */
+    g_in.human_pos[1][0] = -90.0; /* a shared-constants keypoint, 90 m behind */
+    TC_CHECK(pg_step(&cfg, &g_in, &out) == PG_OK, "status %s", pg_status_str(out.status));
+    check_plain_scan(&cfg, &g_in, &out);
+    TC_CHECK(out.gamma_ssm > 0.0 && out.pair_ssm.human >= 0, "gamma_ssm %.17g, pair %d",
+             out.gamma_ssm, (int)out.pair_ssm.human);
+    (void)tc_end();
 }
 
 int main(int argc, char** argv)

@@ -22,10 +22,11 @@
 void pg_input_clear(PgInput* in);
 
 /* Evaluates every law over every (robot point, keypoint) pair, fuses them, limits the phase rate
- * and advances the phase. The first thing it does is write the fail-safe output (gamma = 1,
- * Omega_star = 0); on a bad configuration, input or phase state it returns the status naming the fault
- * with out->faults, out->bad_field and out->bad_index set and gamma = 1, braking the phase through
- * the limiter where the configuration and the phase state allow. Reentrant; writes only *out. */
+ * and advances the phase. Every field of *out is written on every return. On a bad configuration,
+ * input or phase state it writes the fail-safe output (gamma = 1, Omega_star = 0) and returns the
+ * status naming the fault with out->faults, out->bad_field and out->bad_index set, braking the
+ * phase through the limiter where the configuration and the phase state allow. Reentrant; writes
+ * only *out. */
 /*@ requires valid: out == \null || \valid(out);
     requires valid_in: (cfg == \null || \valid_read(cfg)) && (in == \null || \valid_read(in));
     requires sep: out == \null || ((cfg == \null || \separated(out, cfg)) &&
