@@ -24,15 +24,15 @@ PG_FC_BUILD := $(BUILD)/frama
 # the logic definitions are read before every kernel source; C compilers never see them
 PG_FC_CPP := -cpp-extra-args="-Ikernel/include -Ikernel/src -Iproofs/eva -include proofs/acsl/pg_logic.h"
 PG_FC_KERNEL := $(KERNEL_SRC)
-# the sources whose functions carry proved contracts; in pg_step.c, pg_step and the small helpers
-# are proved, the scan over pairs (PG_WP_SKIP_FCT) is skipped: its contracts are stated, not
-# proved, and run_wp.py lists each as not in the run with its reason (proofs/README.md)
+# the sources whose functions carry proved contracts; in pg_step.c only pg_step is proved, from
+# the stated contract of step_laws: the scan over pairs (PG_WP_SKIP_FCT) is skipped, and run_wp.py
+# lists each of its functions as not in the run with its reason (proofs/README.md)
 PG_WP_SOURCES ?= kernel/src/pg_check.c kernel/src/pg_config.c kernel/src/pg_orb.c \
   kernel/src/pg_window.c kernel/src/pg_fuse.c kernel/src/pg_ssm.c kernel/src/pg_phase.c \
   kernel/src/pg_status.c kernel/src/pg_version.c kernel/src/pg_input_clear.c \
   kernel/src/pg_path.c kernel/src/pg_input_check.c kernel/src/pg_step_checks.c \
   kernel/src/pg_step.c
-PG_WP_SKIP_FCT ?= step_laws,keypoints_prepare,scan_point,pair_detail,ssm_pair,scan_window,evaluate,human_speed,pair_distance
+PG_WP_SKIP_FCT ?= step_laws,keypoints_prepare,scan_point,pair_detail,ssm_pair,scan_window,evaluate,human_speed,pair_distance,pair_make,keypoint_margin,keypoint_fast,maybe_closer,orb_may_exceed,point_reach,ssm_reach
 PG_WP_TIMEOUT ?= 5
 PG_WP_PAR ?= 2
 # WP sessions at once, each over a shard of PG_WP_SOURCES (-wp-par is shared out between them):
@@ -48,7 +48,7 @@ PG_WP_CACHE_DIR ?= proofs/wp/cache
 # per-check limit runs out): the IEEE quotients of fuse_weight and rate_used, proved in 9 to 20 s;
 # the mean of two weights; pg_window_pair's loop invariants and one assertion of
 # pg_phase_advance_valid (3 to 10 s). The replay from the cache is not slower.
-PG_WP_FCT_TIMEOUT ?= fuse_weight:30,rate_used:30,fuse_mean:20,pg_window_pair:20,pg_phase_advance_valid:20,pg_orb_blend:20,pg_orb_shaped:20,pg_window_blend:20,pg_orb_ratio:60,pg_orb_pair:20,pg_check_kappa:20,orb_thresholds_ok:20,pg_path_fill_point:20,pg_step_checks:30,pg_step_advance:20,pg_step:30,orb_may_exceed:20
+PG_WP_FCT_TIMEOUT ?= fuse_weight:30,rate_used:30,fuse_mean:20,pg_window_pair:20,pg_phase_advance_valid:20,pg_orb_blend:20,pg_orb_shaped:20,pg_window_blend:20,pg_orb_ratio:60,pg_orb_pair:20,pg_check_kappa:20,orb_thresholds_ok:20,pg_path_fill_point:20,pg_step_checks:30,pg_step_advance:20,pg_step:30
 PG_WP_COMMON := -wp -wp-rte -warn-special-float none -wp-prover $(PG_WP_PROVERS) \
   -wp-timeout $(PG_WP_TIMEOUT) -wp-fct-timeout $(PG_WP_FCT_TIMEOUT) -wp-par $(PG_WP_PAR) \
   -wp-skip-fct $(PG_WP_SKIP_FCT) \

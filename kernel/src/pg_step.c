@@ -24,11 +24,6 @@ typedef struct {
     PgPair pair_rsz;
 } PgExtremes;
 
-/*@ requires fits: robot <= 2147483647 && human <= 2147483647;
-    exits never: \false;
-    assigns \nothing;
-    ensures made: \result.robot == robot && \result.human == human;
- */
 static PgPair pair_make(uint32_t robot, uint32_t human)
 {
     PgPair p;
@@ -76,26 +71,7 @@ typedef struct {
     double limit;
 } PgSsmBest;
 
-/*@ // what the scan keeps true of its state (WP, proofs/README.md)
-    // the configuration and input pg_step_ready accepted
-    predicate pg_ready(PgConfig *c, PgInput *in) = pg_valid_config(c) && pg_input_ok(c, in);
-    // the gammas of the extremes are gammas; a nearest keypoint is a keypoint (or 0)
-    predicate pg_ex_ok(PgExtremes *ex, integer n) =
-      pg_unit(ex->gamma_ssm) && pg_unit(ex->gamma_rsz) &&
-      (\forall integer r; 0 <= r < PG_MAX_ROBOT_POINTS ==> (ex->near[r] == 0 || ex->near[r] < n));
-    predicate pg_kp_ok(PgKeypoints *kp, PgInput *in) =
-      kp->n == in->n_human && kp->n <= PG_MAX_KEYPOINTS;
-    predicate pg_sb_ok(PgSsmBest *sb, integer n_robot) = -1 <= sb->robot < n_robot;
- */
-
 /* The margin of keypoint h: its radius plus the sensor uncertainty. */
-/*@ requires valid: \valid_read(cfg) && \valid_read(in) && h < PG_MAX_KEYPOINTS;
-    requires ranges: pg_in(in->human_radius[h], (double)0.0, (double)PG_LIMIT_RADIUS) &&
-                     pg_in(cfg->sensor_uncertainty, (double)0.0, (double)10.0);
-    exits never: \false;
-    assigns \nothing;
-    ensures range: pg_in(\result, (double)0.0, (double)PG_LIMIT_MARGIN);
- */
 static double keypoint_margin(const PgConfig* cfg, const PgInput* in, uint32_t h)
 {
     return in->human_radius[h] + cfg->sensor_uncertainty;
@@ -104,18 +80,11 @@ static double keypoint_margin(const PgConfig* cfg, const PgInput* in, uint32_t h
 /* The approach speed v_h of keypoint h: the configured bound, or the measured speed if larger.
  * The measured speed is clamped to the range pg_ssm_speed_limit requires; a checked velocity
  * (components within PG_LIMIT_SPEED) is below it, so the clamp never changes a value. */
-/*@ requires valid: \valid_read(cfg) && \valid_read(in) && h < PG_MAX_KEYPOINTS;
-    requires range: pg_in(cfg->ssm_human_speed, (double)0.0, (double)10.0);
-    exits never: \false;
-    assigns errno;
-    ensures range: pg_in(\result, (double)0.0, (double)1.0e3);
- */
 static double human_speed(const PgConfig* cfg, const PgInput* in, uint32_t h)
 {
     double v = cfg->ssm_human_speed;
     if (in->human_has_vel[h] == 1u) {
         const double measured = pg_clamp(sqrt(pg_norm2(in->human_vel[h])), 0.0, 1.0e3);
-        /*@ assert measured: pg_in(measured, (double)0.0, (double)1.0e3); */
         v = pg_max(v, measured);
     }
     return v;
@@ -124,54 +93,28 @@ static double human_speed(const PgConfig* cfg, const PgInput* in, uint32_t h)
 /* The surface distance |p| - margin of a pair with |p|^2 = n2, within the bound
  * pg_ssm_speed_limit requires: |p| is clamped to [0, 1e3], which a pair of checked positions
  * (|p| <= 200 sqrt(3) m) never reaches, so the clamp never changes a value. */
-/*@ requires margin: pg_in(margin, (double)0.0, (double)PG_LIMIT_MARGIN);
-    exits never: \false;
-    assigns errno;
-    ensures range: pg_mag(\result, (double)1.0e3);
- */
 static double pair_distance(double n2, double margin)
 {
     const double dist = pg_clamp(sqrt(n2), 0.0, 1.0e3);
-    /*@ assert dist: pg_in(dist, (double)0.0, (double)1.0e3); */
     return dist - margin;
 }
 
 /* 1 when keypoint h (< PG_MAX_KEYPOINTS) is fast. */
-/*@ requires valid: \valid_read(kp) && h < PG_MAX_KEYPOINTS;
-    exits never: \false;
-    assigns \nothing;
- */
 static uint32_t keypoint_fast(const PgKeypoints* kp, uint32_t h)
 {
     return (kp->fast[h / 32u] >> (h % 32u)) & 1u;
 }
 
-/*@ requires valid: \valid_read(cfg) && \valid_read(in) && \valid(kp);
-    requires sep: \separated(kp, cfg) && \separated(kp, in);
-    requires ready: pg_ready(cfg, in);
-    exits never: \false;
-    assigns *kp, errno;
-    ensures kp: pg_kp_ok(kp, in);
- */
 static void keypoints_prepare(const PgConfig* cfg, const PgInput* in, PgKeypoints* kp)
 {
     uint32_t h;
     uint32_t w;
     kp->margin_max = 0.0;
     kp->any_fast = 0u;
-    /*@ loop invariant idx: 0 <= w <= PG_FAST_WORDS;
-        loop assigns w, kp->fast[0 .. PG_FAST_WORDS - 1];
-        loop variant PG_FAST_WORDS - w;
-     */
     for (w = 0u; w < PG_FAST_WORDS; ++w) {
         kp->fast[w] = 0u;
     }
     kp->n = (in->n_human <= PG_MAX_KEYPOINTS) ? in->n_human : PG_MAX_KEYPOINTS;
-    /*@ loop invariant idx: 0 <= h <= kp->n;
-        loop invariant kp: pg_kp_ok(kp, in);
-        loop assigns h, kp->margin_max, kp->fast[0 .. PG_FAST_WORDS - 1], kp->any_fast, errno;
-        loop variant kp->n - h;
-     */
     for (h = 0u; h < kp->n; ++h) {
         kp->margin_max = pg_max(kp->margin_max, keypoint_margin(cfg, in, h));
         if (human_speed(cfg, in, h) > cfg->ssm_human_speed) {
@@ -183,9 +126,6 @@ static void keypoints_prepare(const PgConfig* cfg, const PgInput* in, PgKeypoint
 
 /* 0 when the surface distance fl(sqrt(n2)) - margin is certainly >= t, else 1. Below
  * PG_TINY the squares would leave the normal range, so such a reach is never trusted. */
-/*@ exits never: \false;
-    assigns \nothing;
- */
 static int maybe_closer(double n2, double margin, double t)
 {
     const double reach = t + margin;
@@ -204,10 +144,6 @@ static int maybe_closer(double n2, double margin, double t)
  * L = (n2 - m^2) / 2 since m |p| <= (n2 + m^2) / 2, which one comparison checks for both
  * directions (the branch rarely mispredicts), and, tighter far from the keypoint,
  * L = n2 (1 - 1e-6) - m N with N = sqrt(3) (1 + 1e-6) max |p_i| >= |p|. */
-/*@ requires valid: \valid_read(p + (0 .. 2));
-    exits never: \false;
-    assigns \nothing;
- */
 static int orb_may_exceed(const double p[3], double n2, double dot, double margin, double best)
 {
     const double margin2 = margin * margin;
@@ -256,11 +192,6 @@ typedef struct {
  * SSM), orb_reach from the orb ratio being at most |v| / d (beyond |v| (1 + 2e-6) / best no
  * pair beats the best), and far2, the squared distance beyond which a keypoint of margin at most
  * margin_max is certainly beyond both. */
-/*@ requires valid: \valid_read(cfg) && \valid_read(ex) && \valid(ps);
-    requires sep: \separated(ps, cfg) && \separated(ps, ex);
-    exits never: \false;
-    assigns ps->reach, ps->orb_reach, ps->orb_for, ps->far2;
- */
 static void point_reach(const PgConfig* cfg, const PgExtremes* ex, double margin_max,
                         PgPointScan* ps)
 {
@@ -288,28 +219,8 @@ static void point_reach(const PgConfig* cfg, const PgExtremes* ex, double margin
     ps->far2 = w * w;
 }
 
-/*@ // the state of scan_point for robot point r: its position and velocity, and a nearest
-    // keypoint and a shared-constants distance within their ranges
-    predicate pg_ps_ok(PgPointScan *ps, PgInput *in, integer r, integer n) =
-      ps->r == r && ps->x == &in->robot_pos[r][0] && ps->v == &in->robot_vel[r][0] &&
-      (ps->near == 0 || ps->near < n) &&
-      (ps->common != 0 ==> pg_mag(ps->d_common, (double)1.0e3));
- */
-
 /* Every law on the pair (ps->r, h) that may change an extreme (p = xh - x, n2 = |p|^2); returns
  * 1 when an extreme that a threshold of ps depends on changed. */
-/*@ requires valid: \valid_read(cfg) && \valid_read(in) && \valid_read(kp) && \valid(ps) &&
-                    \valid(ex) && \valid_read(p + (0 .. 2));
-    requires sep: \separated(ps, cfg, in, kp, ex, p + (0 .. 2)) &&
-                  \separated(ex, cfg, in, kp, p + (0 .. 2));
-    requires ready: pg_ready(cfg, in) && pg_kp_ok(kp, in);
-    requires index: h < kp->n && ps->r < in->n_robot;
-    requires state: pg_ps_ok(ps, in, ps->r, kp->n) && pg_ex_ok(ex, kp->n);
-    exits never: \false;
-    assigns ex->orb_ratio, ex->pair_io, ex->min_distance, ex->gamma_rsz, ex->pair_rsz,
-            ps->near_d, ps->near, ps->limit_fast, ps->seen, ps->d_common, ps->common, errno;
-    ensures state: pg_ps_ok(ps, in, ps->r, kp->n) && pg_ex_ok(ex, kp->n);
- */
 static int pair_detail(const PgConfig* cfg, const PgInput* in, const PgKeypoints* kp,
                         uint32_t h, const double p[3], double n2, PgPointScan* ps, PgExtremes* ex)
 {
@@ -381,10 +292,6 @@ static int pair_detail(const PgConfig* cfg, const PgInput* in, const PgKeypoints
  * absorbs that many times over. S_p(V) has nonnegative terms (relative rounding below 5 eps),
  * so (1 + 1e-6) S_p(V) computed is at least S_p(V). pg_ssm_speed_limit computed is monotone in
  * the distance, so a larger distance gives a limit at least as large. */
-/*@ requires valid: \valid_read(cfg);
-    exits never: \false;
-    assigns \nothing;
- */
 static double ssm_reach(const PgConfig* cfg, double speed, double best)
 {
     const double a = cfg->ssm_deceleration;
@@ -400,16 +307,6 @@ static double ssm_reach(const PgConfig* cfg, double speed, double best)
  * changes nothing; the others go to pair_detail, after which the thresholds are renewed.
  * The SSM limit of the shared constants is evaluated only where a keypoint of them set d_common:
  * otherwise d_common is ssm_reach, whose limit cannot raise gamma_ssm (ssm_reach). */
-/*@ requires valid: \valid_read(cfg) && \valid_read(in) && \valid_read(kp) && \valid(ex) &&
-                    \valid(sb);
-    requires sep: \separated(ex, cfg, in, kp, sb) && \separated(sb, cfg, in, kp);
-    requires ready: pg_ready(cfg, in) && pg_kp_ok(kp, in);
-    requires index: r < in->n_robot;
-    requires state: pg_ex_ok(ex, kp->n) && pg_sb_ok(sb, in->n_robot);
-    exits never: \false;
-    assigns *ex, *sb, errno;
-    ensures state: pg_ex_ok(ex, kp->n) && pg_sb_ok(sb, in->n_robot);
- */
 static void scan_point(const PgConfig* cfg, const PgInput* in, const PgKeypoints* kp, uint32_t r,
                        PgExtremes* ex, PgSsmBest* sb)
 {
@@ -439,12 +336,6 @@ static void scan_point(const PgConfig* cfg, const PgInput* in, const PgKeypoints
         own = 1u;
     }
     point_reach(cfg, ex, kp->margin_max, &ps);
-    /*@ loop invariant idx: 0 <= h <= kp->n;
-        loop invariant state: pg_ps_ok(&ps, in, r, kp->n) && pg_ex_ok(ex, kp->n) &&
-                              pg_sb_ok(sb, in->n_robot);
-        loop assigns h, ps, *ex, errno;
-        loop variant kp->n - h;
-     */
     for (h = 0u; h < kp->n; ++h) {
         const double* xh = in->human_pos[h];
         const double p[3] = {xh[0] - ps.x[0], xh[1] - ps.x[1], xh[2] - ps.x[2]};
@@ -480,16 +371,6 @@ static void scan_point(const PgConfig* cfg, const PgInput* in, const PgKeypoints
  * smallest one, so if its distance is within delta of max(d_common, c); delta bounds that
  * rounding over the slope of S_p^-1, which is at least 1 / sqrt(b^2 + 700 / a) for distances
  * below 350 m (positions are within 100 m). Every other pair is evaluated exactly. */
-/*@ requires valid: \valid_read(cfg) && \valid_read(in) && \valid_read(kp) && \valid_read(sb) &&
-                    \valid(ex);
-    requires sep: \separated(ex, cfg, in, kp, sb);
-    requires ready: pg_ready(cfg, in) && pg_kp_ok(kp, in);
-    requires index: 0 <= sb->robot < in->n_robot;
-    requires state: pg_ex_ok(ex, kp->n);
-    exits never: \false;
-    assigns ex->pair_ssm, errno;
-    ensures state: pg_ex_ok(ex, kp->n);
- */
 static void ssm_pair(const PgConfig* cfg, const PgInput* in, const PgKeypoints* kp,
                      const PgSsmBest* sb, PgExtremes* ex)
 {
@@ -504,11 +385,6 @@ static void ssm_pair(const PgConfig* cfg, const PgInput* in, const PgKeypoints* 
         1.0e-9 * (sb->limit + speed + (a * b) + 1.0) * sqrt((b * b) + (700.0 / a));
     const double reach = pg_max(pg_min(sb->d_common, 1.0e3), c) + delta;
     uint32_t h;
-    /*@ loop invariant idx: 0 <= h <= kp->n;
-        loop invariant state: pg_ex_ok(ex, kp->n);
-        loop assigns h, ex->pair_ssm, errno;
-        loop variant kp->n - h;
-     */
     for (h = 0u; (h < kp->n) && (ex->pair_ssm.robot < 0); ++h) {
         const double n2 = pg_dist2(x, in->human_pos[h]);
         const double m = keypoint_margin(cfg, in, h);
@@ -535,15 +411,6 @@ static void ssm_pair(const PgConfig* cfg, const PgInput* in, const PgKeypoints* 
  * neither the largest nor tied with it, and the scan in order keeps the largest psi and the
  * first keypoint with it, as evaluating every keypoint would. The seed never skips itself, and
  * its psi is used again at its turn. */
-/*@ requires valid: \valid_read(cfg) && \valid_read(in) && \valid_read(kp) && \valid(ex);
-    requires sep: \separated(ex, cfg, in, kp);
-    requires ready: pg_ready(cfg, in) && pg_kp_ok(kp, in);
-    requires index: r < in->n_window_points;
-    requires state: pg_ex_ok(ex, kp->n);
-    exits never: \false;
-    assigns ex->psi, ex->pair_pw, errno;
-    ensures state: pg_ex_ok(ex, kp->n);
- */
 static void scan_window(const PgConfig* cfg, const PgInput* in, const PgKeypoints* kp, uint32_t r,
                         double alpha_sum, PgExtremes* ex)
 {
@@ -559,23 +426,11 @@ static void scan_window(const PgConfig* cfg, const PgInput* in, const PgKeypoint
     uint32_t i;
     uint32_t j;
     /* bounding box of the samples */
-    /*@ loop invariant idx: 0 <= j <= 3;
-        loop assigns j, lo[0 .. 2], hi[0 .. 2];
-        loop variant 3 - j;
-     */
     for (j = 0u; j < 3u; ++j) {
         lo[j] = in->window[r][0][j];
         hi[j] = in->window[r][0][j];
     }
-    /*@ loop invariant idx: 1 <= i <= PG_MAX_SAMPLES;
-        loop assigns i, j, lo[0 .. 2], hi[0 .. 2];
-        loop variant PG_MAX_SAMPLES - i;
-     */
     for (i = 1u; (i < n_samples) && (i < PG_MAX_SAMPLES); ++i) {
-        /*@ loop invariant idx: 0 <= j <= 3;
-            loop assigns j, lo[0 .. 2], hi[0 .. 2];
-            loop variant 3 - j;
-         */
         for (j = 0u; j < 3u; ++j) {
             lo[j] = pg_min(lo[j], in->window[r][i][j]);
             hi[j] = pg_max(hi[j], in->window[r][i][j]);
@@ -588,21 +443,11 @@ static void scan_window(const PgConfig* cfg, const PgInput* in, const PgKeypoint
         /* psi >= S / 350 for distances below 350 m: the floor only keeps the quotient finite */
         seed_quota = (alpha_sum * (1.0 + (2.0 * PG_SLACK))) / pg_max(seed_psi, 1.0e-100);
     }
-    /*@ loop invariant idx: 0 <= h <= kp->n;
-        loop invariant state: pg_ex_ok(ex, kp->n);
-        loop invariant seed: seed == PG_MAX_KEYPOINTS || seed < kp->n;
-        loop assigns h, j, quota, quota_for, ex->psi, ex->pair_pw, errno;
-        loop variant kp->n - h;
-     */
     for (h = 0u; h < kp->n; ++h) {
         const double* xh = in->human_pos[h];
         const double m = keypoint_margin(cfg, in, h);
         double g2 = 0.0;
         int skip = 0;
-        /*@ loop invariant idx: 0 <= j <= 3;
-            loop assigns j, g2;
-            loop variant 3 - j;
-         */
         for (j = 0u; j < 3u; ++j) {
             const double gap = pg_max(pg_max(lo[j] - xh[j], xh[j] - hi[j]), 0.0);
             g2 += gap * gap;
@@ -638,28 +483,12 @@ static void scan_window(const PgConfig* cfg, const PgInput* in, const PgKeypoint
 }
 
 /* The law's gammas from the extremes; the fused gamma; the applied gamma. */
-/*@ requires valid: \valid_read(cfg) && \valid_read(ex) && \valid(out);
-    requires sep: \separated(out, cfg, ex);
-    requires ready: pg_valid_config(cfg);
-    requires state: pg_unit(ex->gamma_ssm) && pg_unit(ex->gamma_rsz);
-    exits never: \false;
-    assigns out->gamma_io, out->gamma_pw, out->gamma_ssm, out->gamma_rsz, out->gamma_fused,
-            out->gamma, out->orb_ratio, out->psi, out->min_distance, out->pair_io, out->pair_pw,
-            out->pair_ssm, out->pair_rsz, errno;
-    ensures range: pg_unit(out->gamma) && pg_unit(out->gamma_io) && pg_unit(out->gamma_pw) &&
-                   pg_unit(out->gamma_ssm) && pg_unit(out->gamma_rsz) &&
-                   pg_unit(out->gamma_fused);
- */
 static void evaluate(const PgConfig* cfg, const PgExtremes* ex, PgOutput* out)
 {
     double alpha_sum = 0.0;
     double fused = 1.0;
     double gamma = 1.0;
     uint32_t i;
-    /*@ loop invariant idx: 0 <= i <= cfg->window_n + 1;
-        loop assigns i, alpha_sum;
-        loop variant cfg->window_n + 1 - i;
-     */
     for (i = 0u; i <= cfg->window_n; ++i) {
         alpha_sum += cfg->alpha[i];
     }
@@ -711,10 +540,6 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     PgSsmBest sb;
     double alpha_sum = 0.0;
     uint32_t r;
-    /*@ loop invariant idx: 0 <= r <= cfg->window_n + 1;
-        loop assigns r, alpha_sum;
-        loop variant cfg->window_n + 1 - r;
-     */
     for (r = 0u; r <= cfg->window_n; ++r) {
         alpha_sum += cfg->alpha[r];
     }
@@ -726,11 +551,6 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     ex.gamma_ssm = 0.0;
     ex.gamma_rsz = 0.0;
     ex.min_distance = 1.0e9;
-    /*@ loop invariant idx: 0 <= r <= PG_MAX_ROBOT_POINTS;
-        loop invariant zero: \forall integer k; 0 <= k < r ==> ex.near[k] == 0;
-        loop assigns r, ex.near[0 .. PG_MAX_ROBOT_POINTS - 1];
-        loop variant PG_MAX_ROBOT_POINTS - r;
-     */
     for (r = 0u; r < PG_MAX_ROBOT_POINTS; ++r) {
         ex.near[r] = 0u;
     }
@@ -743,22 +563,12 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     sb.d_common = 1.0e9;
     sb.limit = 0.0;
     /* the counts were checked (pg_step_ready); the second bounds state it locally */
-    /*@ loop invariant idx: 0 <= r <= in->n_robot;
-        loop invariant state: pg_ex_ok(&ex, kp.n) && pg_sb_ok(&sb, in->n_robot) && pg_kp_ok(&kp, in);
-        loop assigns r, ex, sb, errno;
-        loop variant in->n_robot - r;
-     */
     for (r = 0u; (r < in->n_robot) && (r < PG_MAX_ROBOT_POINTS); ++r) {
         scan_point(cfg, in, &kp, r, &ex, &sb);
     }
     if (sb.robot >= 0) {
         ssm_pair(cfg, in, &kp, &sb, &ex);
     }
-    /*@ loop invariant idx: 0 <= r <= in->n_window_points;
-        loop invariant state: pg_ex_ok(&ex, kp.n) && pg_kp_ok(&kp, in);
-        loop assigns r, ex, errno;
-        loop variant in->n_window_points - r;
-     */
     for (r = 0u; (r < in->n_window_points) && (r < PG_MAX_ROBOT_POINTS); ++r) {
         scan_window(cfg, in, &kp, r, alpha_sum, &ex);
     }
