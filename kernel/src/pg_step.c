@@ -9,6 +9,30 @@
 #include "pg_internal.h"
 #include "pg_math.h"
 
+/* ---- the scan over pairs ---------------------------------------------------------------------
+ * Every law needs only an extreme over the pairs: the largest orb ratio and window proximity, the
+ * smallest distance and SSM speed limit, the first pair inside the Reduced Speed Zone. A pair
+ * whose cheap bound (products and sums only, no square root, no division) shows that it cannot
+ * change the running extreme is skipped; every other pair is evaluated with the laws' own
+ * functions (pg_orb_ratio, pg_window_psi, pg_ssm_speed_limit), in the same order as a plain scan.
+ * The bounds carry a relative slack of about 1e-6, ten orders of magnitude above the rounding
+ * they must absorb, so a skipped pair never changes a result: the output is bit-identical to
+ * evaluating every pair (tests/equiv/kernel_equiv.c). With nothing to skip (docs/wcet.md) the
+ * cost is that of evaluating every pair plus the bounds.
+ *
+ * The scan's state is passed and returned by value, never through a pointer, and no local of the
+ * scan has its address taken: nothing the scan does writes memory until evaluate() writes *out.
+ * So the facts about *cfg and *in that pg_step_ready checked hold unchanged throughout, and WP
+ * proves each function from them without a frame proof (proofs/README.md). The static functions
+ * are inlined by the compiler, so the values are not copied at run time. */
+
+/* Relative slack of the bounds, and the smallest quantity a bound trusts: below it products and
+ * squares could leave the normal range, where rounding is no longer relative. */
+#define PG_SLACK 1.0e-6
+#define PG_TINY 1.0e-150
+/* sqrt(3) (1 + 1e-6), rounded up: |p| <= PG_SQRT3_UP max |p_i| */
+#define PG_SQRT3_UP 1.7320526
+
 /* Largest value of each law's monotone quantity over the pairs, and who decided it. */
 typedef struct {
     double orb_ratio;
@@ -22,8 +46,75 @@ typedef struct {
     PgPair pair_pw;
     PgPair pair_ssm;
     PgPair pair_rsz;
+    int32_t ssm_robot;   /* the robot point whose best pair decided gamma_ssm, else -1 */
+    double ssm_d_common; /* [m] its smallest distance to a keypoint of the shared constants */
+    double ssm_limit;    /* [m/s] its SSM limit (for finding that pair afterwards: ssm_pair) */
 } PgExtremes;
 
+/* Per tick: fast[h] = 1 when keypoint h has a measured speed above ssm_human_speed, which gives
+ * it SSM constants of its own (the others share one S_p(v)); every entry is written before any
+ * is read (no table indexed by a count: what a reader sees is always initialised). */
+typedef struct {
+    uint8_t fast[PG_MAX_KEYPOINTS];
+    uint32_t any_fast; /* 1 when some fast flag is set */
+    double margin_max; /* largest margin */
+    uint32_t n;        /* keypoints prepared (in->n_human, at most PG_MAX_KEYPOINTS): the bound
+                        * of every loop over keypoints */
+} PgKeypoints;
+
+/* A pair's offset p = xh - x, by value. */
+typedef struct {
+    double c[3];
+} PgOffset;
+
+/* The thresholds of one robot point's scan (point_reach). */
+typedef struct {
+    double orb_reach; /* [m] beyond this distance no pair beats the best orb ratio */
+    double orb_for;   /* the best ratio orb_reach was computed for */
+    double reach;     /* [m] beyond this distance a pair changes no distance extreme */
+    double far2;      /* [m^2] beyond this squared distance a pair changes nothing */
+} PgReach;
+
+/* What scan_point keeps for one robot point while it runs over the keypoints. */
+typedef struct {
+    PgExtremes ex;     /* the extremes over the pairs so far */
+    PgReach th;        /* the thresholds from them */
+    uint32_t r;
+    const double* x;
+    const double* v;
+    double speed;      /* [m/s] |v| */
+    int at_rest;       /* 1 when every component of v is 0 */
+    double d_common;   /* [m] smallest distance to a keypoint of the shared SSM constants, or
+                        * ssm_reach if none is closer: beyond it no pair can raise gamma_ssm */
+    int common;        /* 1 once a keypoint of the shared constants set d_common */
+    double limit_fast; /* [m/s] smallest SSM limit over keypoints of their own constants */
+    int seen;          /* 1 once a keypoint gave an SSM candidate */
+    double near_d;     /* [m] smallest distance evaluated */
+    uint32_t near;     /* its keypoint, else 0 */
+    int changed;       /* pair_detail: 1 when an extreme that a threshold depends on changed */
+} PgPointScan;
+
+
+/* What the scan keeps true of its state (WP, proofs/README.md). pg_ready: the configuration and
+ * input pg_step_ready accepted. pg_ex_ok: the extremes' gammas are gammas, the SSM's robot point
+ * is one (or -1), and a nearest keypoint is a keypoint (or 0). pg_ps_ok: the scan of robot point
+ * r, its position and velocity, a nearest keypoint and a shared-constants distance within their
+ * ranges, and the extremes. */
+/*@ predicate pg_ready(PgConfig *c, PgInput *in) = pg_valid_config(c) && pg_input_ok(c, in);
+    predicate pg_ex_ok(PgExtremes ex, integer n_robot, integer n) =
+      pg_unit(ex.gamma_ssm) && pg_unit(ex.gamma_rsz) && -1 <= ex.ssm_robot < n_robot &&
+      (\forall integer r; 0 <= r < PG_MAX_ROBOT_POINTS ==> (ex.near[r] == 0 || ex.near[r] < n));
+    predicate pg_ps_ok(PgPointScan ps, PgInput *in, integer r, integer n) =
+      ps.r == r && ps.x == &in->robot_pos[r][0] && ps.v == &in->robot_vel[r][0] &&
+      (ps.near == 0 || ps.near < n) && (ps.common != 0 ==> pg_mag(ps.d_common, (double)1.0e3)) &&
+      pg_ex_ok(ps.ex, in->n_robot, n);
+ */
+
+/*@ requires fits: robot <= 2147483647 && human <= 2147483647;
+    exits never: \false;
+    assigns \nothing;
+    ensures made: \result.robot == robot && \result.human == human;
+ */
 static PgPair pair_make(uint32_t robot, uint32_t human)
 {
     PgPair p;
@@ -32,100 +123,117 @@ static PgPair pair_make(uint32_t robot, uint32_t human)
     return p;
 }
 
-/* ---- the scan over pairs ---------------------------------------------------------------------
- * Every law needs only an extreme over the pairs: the largest orb ratio and window proximity, the
- * smallest distance and SSM speed limit, the first pair inside the Reduced Speed Zone. A pair
- * whose cheap bound (products and sums only, no square root, no division) shows that it cannot
- * change the running extreme is skipped; every other pair is evaluated with the laws' own
- * functions (pg_orb_ratio, pg_window_psi, pg_ssm_speed_limit), in the same order as a plain scan.
- * The bounds carry a relative slack of about 1e-6, ten orders of magnitude above the rounding
- * they must absorb, so a skipped pair never changes a result: the output is bit-identical to
- * evaluating every pair (tests/equiv/kernel_equiv.c). With nothing to skip (docs/wcet.md) the
- * cost is that of evaluating every pair plus the bounds. */
-
-/* Relative slack of the bounds, and the smallest quantity a bound trusts: below it products and
- * squares could leave the normal range, where rounding is no longer relative. */
-#define PG_SLACK 1.0e-6
-#define PG_TINY 1.0e-150
-/* sqrt(3) (1 + 1e-6), rounded up: |p| <= PG_SQRT3_UP max |p_i| */
-#define PG_SQRT3_UP 1.7320526
-
-/* Per tick: fast bit h = 1 when keypoint h has a measured speed above ssm_human_speed, which
- * gives it SSM constants of its own (the others share one S_p(v)); every bit is written before
- * any is read, and the margins and speeds are recomputed where needed (no table indexed by a
- * count: what a reader sees is always initialised). */
-#define PG_FAST_WORDS ((PG_MAX_KEYPOINTS + 31u) / 32u)
-typedef struct {
-    uint32_t fast[PG_FAST_WORDS];
-    uint32_t any_fast; /* 1 when some fast bit is set */
-    double margin_max; /* largest margin */
-    uint32_t n;        /* keypoints prepared (in->n_human, at most PG_MAX_KEYPOINTS): the bound
-                        * of every loop over keypoints */
-} PgKeypoints;
-
-/* The SSM extreme so far: the robot point whose best pair decided gamma_ssm, and its smallest
- * distance to a keypoint of the shared constants (for finding that pair afterwards). */
-typedef struct {
-    int32_t robot;
-    double d_common;
-    double limit;
-} PgSsmBest;
-
-/* The margin of keypoint h: its radius plus the sensor uncertainty. */
+/* The margin of keypoint h: its radius plus the sensor uncertainty. Like every function of the
+ * scan that reads a measurement, it takes the checked input whole (pg_ready, which no write of
+ * the scan can falsify) and finds the facts it needs about keypoint h itself. */
+/*@ requires valid: \valid_read(cfg) && \valid_read(in);
+    requires ready: pg_ready(cfg, in);
+    requires index: h < in->n_human && h < PG_MAX_KEYPOINTS;
+    exits never: \false;
+    assigns \nothing;
+    ensures range: pg_in(\result, (double)0.0, (double)PG_LIMIT_MARGIN);
+ */
 static double keypoint_margin(const PgConfig* cfg, const PgInput* in, uint32_t h)
 {
+    /*@ assert keypoint: pg_keypoint_ok(cfg, in, h); */
     return in->human_radius[h] + cfg->sensor_uncertainty;
 }
 
-/* The approach speed v_h of keypoint h: the configured bound, or the measured speed if larger.
- * The measured speed is clamped to the range pg_ssm_speed_limit requires; a checked velocity
- * (components within PG_LIMIT_SPEED) is below it, so the clamp never changes a value. */
+/* The approach speed v_h of keypoint h: the configured bound, or the measured speed if larger,
+ * clamped to the range pg_ssm_speed_limit requires; a checked velocity (components within
+ * PG_LIMIT_SPEED) and a valid bound are below it, so the clamp never changes a value. */
+/*@ requires valid: \valid_read(cfg) && \valid_read(in) && h < PG_MAX_KEYPOINTS;
+    exits never: \false;
+    assigns errno;
+    ensures range: pg_in(\result, (double)0.0, (double)1.0e3);
+ */
 static double human_speed(const PgConfig* cfg, const PgInput* in, uint32_t h)
 {
     double v = cfg->ssm_human_speed;
     if (in->human_has_vel[h] == 1u) {
-        const double measured = pg_clamp(sqrt(pg_norm2(in->human_vel[h])), 0.0, 1.0e3);
-        v = pg_max(v, measured);
+        v = pg_max(v, sqrt(pg_norm2(in->human_vel[h])));
     }
-    return v;
+    return pg_clamp(v, 0.0, 1.0e3);
 }
 
-/* The surface distance |p| - margin of a pair with |p|^2 = n2, within the bound
- * pg_ssm_speed_limit requires: |p| is clamped to [0, 1e3], which a pair of checked positions
- * (|p| <= 200 sqrt(3) m) never reaches, so the clamp never changes a value. */
+/* The surface distance |p| - margin of a pair with |p|^2 = n2, clamped to the range
+ * pg_ssm_speed_limit requires, which a pair of checked positions (|p| <= 200 sqrt(3) m, margin
+ * <= PG_LIMIT_MARGIN) never leaves, so the clamp never changes a value. */
+/*@ exits never: \false;
+    assigns errno;
+    ensures range: pg_mag(\result, (double)1.0e3);
+ */
 static double pair_distance(double n2, double margin)
 {
-    const double dist = pg_clamp(sqrt(n2), 0.0, 1.0e3);
-    return dist - margin;
+    return pg_clamp(sqrt(n2) - margin, -1.0e3, 1.0e3);
 }
 
-/* 1 when keypoint h (< PG_MAX_KEYPOINTS) is fast. */
-static uint32_t keypoint_fast(const PgKeypoints* kp, uint32_t h)
+/* v . p, evaluated as pg_dot3 evaluates it */
+/*@ requires valid: \valid_read(v + (0 .. 2));
+    exits never: \false;
+    assigns \nothing;
+ */
+static double offset_dot(const double v[3], PgOffset p)
 {
-    return (kp->fast[h / 32u] >> (h % 32u)) & 1u;
+    return (v[0] * p.c[0]) + (v[1] * p.c[1]) + (v[2] * p.c[2]);
 }
 
-static void keypoints_prepare(const PgConfig* cfg, const PgInput* in, PgKeypoints* kp)
+/* The margins and fast flags of the keypoints. */
+/*@ requires valid: \valid_read(cfg) && \valid_read(in);
+    requires ready: pg_ready(cfg, in);
+    exits never: \false;
+    assigns errno;
+    ensures count: \result.n == in->n_human && \result.n <= PG_MAX_KEYPOINTS;
+ */
+static PgKeypoints keypoints_prepare(const PgConfig* cfg, const PgInput* in)
 {
+    PgKeypoints kp = {0}; /* every flag 0, and visibly initialised (Eva) */
     uint32_t h;
-    uint32_t w;
-    kp->margin_max = 0.0;
-    kp->any_fast = 0u;
-    for (w = 0u; w < PG_FAST_WORDS; ++w) {
-        kp->fast[w] = 0u;
-    }
-    kp->n = (in->n_human <= PG_MAX_KEYPOINTS) ? in->n_human : PG_MAX_KEYPOINTS;
-    for (h = 0u; h < kp->n; ++h) {
-        kp->margin_max = pg_max(kp->margin_max, keypoint_margin(cfg, in, h));
+    kp.n = (in->n_human <= PG_MAX_KEYPOINTS) ? in->n_human : PG_MAX_KEYPOINTS;
+    /*@ loop invariant idx: 0 <= h <= kp.n;
+        loop invariant count: kp.n == in->n_human && kp.n <= PG_MAX_KEYPOINTS;
+        loop assigns h, kp.margin_max, kp.fast[0 .. PG_MAX_KEYPOINTS - 1], kp.any_fast, errno;
+        loop variant kp.n - h;
+     */
+    for (h = 0u; h < kp.n; ++h) {
+        kp.margin_max = pg_max(kp.margin_max, keypoint_margin(cfg, in, h));
         if (human_speed(cfg, in, h) > cfg->ssm_human_speed) {
-            kp->fast[h / 32u] |= (1u << (h % 32u));
-            kp->any_fast = 1u;
+            kp.fast[h] = 1u;
+            kp.any_fast = 1u;
         }
     }
+    return kp;
+}
+
+/* |v| (the facts of sqrt stay inside: the callers need none of them) */
+/*@ requires valid: \valid_read(v + (0 .. 2));
+    exits never: \false;
+    assigns errno;
+ */
+static double point_speed(const double v[3])
+{
+    return sqrt(pg_norm2(v));
+}
+
+/* 1 when every component of v is 0, else 0 */
+/*@ requires valid: \valid_read(v + (0 .. 2));
+    exits never: \false;
+    assigns \nothing;
+ */
+static int point_at_rest(const double v[3])
+{
+    int rest = 0;
+    if ((!(fabs(v[0]) > 0.0)) && (!(fabs(v[1]) > 0.0)) && (!(fabs(v[2]) > 0.0))) {
+        rest = 1;
+    }
+    return rest;
 }
 
 /* 0 when the surface distance fl(sqrt(n2)) - margin is certainly >= t, else 1. Below
  * PG_TINY the squares would leave the normal range, so such a reach is never trusted. */
+/*@ exits never: \false;
+    assigns \nothing;
+ */
 static int maybe_closer(double n2, double margin, double t)
 {
     const double reach = t + margin;
@@ -144,7 +252,10 @@ static int maybe_closer(double n2, double margin, double t)
  * L = (n2 - m^2) / 2 since m |p| <= (n2 + m^2) / 2, which one comparison checks for both
  * directions (the branch rarely mispredicts), and, tighter far from the keypoint,
  * L = n2 (1 - 1e-6) - m N with N = sqrt(3) (1 + 1e-6) max |p_i| >= |p|. */
-static int orb_may_exceed(const double p[3], double n2, double dot, double margin, double best)
+/*@ exits never: \false;
+    assigns \nothing;
+ */
+static int orb_may_exceed(PgOffset p, double n2, double dot, double margin, double best)
 {
     const double margin2 = margin * margin;
     const double c = (margin + (2.0 * PG_MIN_DISTANCE)) * (1.0 + PG_SLACK);
@@ -158,7 +269,7 @@ static int orb_may_exceed(const double p[3], double n2, double dot, double margi
         if (((2.0 + (4.0 * PG_SLACK)) * dot) <= (best * (n2 - margin2))) {
             may = 0;
         } else {
-            const double a = pg_max(pg_max(fabs(p[0]), fabs(p[1])), fabs(p[2]));
+            const double a = pg_max(pg_max(fabs(p.c[0]), fabs(p.c[1])), fabs(p.c[2]));
             const double lo = (n2 * (1.0 - PG_SLACK)) - (margin * (PG_SQRT3_UP * a));
             if ((lo > 0.0) && (((1.0 + PG_SLACK) * dot) <= (best * lo))) {
                 may = 0;
@@ -168,119 +279,148 @@ static int orb_may_exceed(const double p[3], double n2, double dot, double margi
     return may;
 }
 
-/* What scan_point keeps for one robot point while it runs over the keypoints. */
-typedef struct {
-    uint32_t r;
-    const double* x;
-    const double* v;
-    double speed;      /* [m/s] |v| */
-    int at_rest;       /* 1 when every component of v is 0 */
-    double d_common;   /* [m] smallest distance to a keypoint of the shared SSM constants, or
-                        * ssm_reach if none is closer: beyond it no pair can raise gamma_ssm */
-    int common;        /* 1 once a keypoint of the shared constants set d_common */
-    double limit_fast; /* [m/s] smallest SSM limit over keypoints of their own constants */
-    double orb_reach;  /* [m] beyond this distance no pair beats the best orb ratio */
-    double orb_for;    /* the best ratio orb_reach was computed for */
-    double reach;      /* [m] beyond this distance a pair changes no distance extreme */
-    double far2;       /* [m^2] beyond this squared distance a pair changes nothing */
-    int seen;          /* 1 once a keypoint gave an SSM candidate */
-    double near_d;     /* [m] smallest distance evaluated */
-    uint32_t near;     /* its keypoint, else 0 */
-} PgPointScan;
-
 /* The thresholds of ps from the extremes so far: reach for the distance laws (minimum, zone,
  * SSM), orb_reach from the orb ratio being at most |v| / d (beyond |v| (1 + 2e-6) / best no
  * pair beats the best), and far2, the squared distance beyond which a keypoint of margin at most
  * margin_max is certainly beyond both. */
-static void point_reach(const PgConfig* cfg, const PgExtremes* ex, double margin_max,
-                        PgPointScan* ps)
+/*@ requires valid: \valid_read(cfg);
+    exits never: \false;
+    assigns \nothing;
+ */
+static PgReach point_reach(const PgConfig* cfg, double margin_max, PgPointScan ps)
 {
+    PgReach th = ps.th;
     double w;
-    ps->reach = ex->min_distance;
-    if (ex->pair_rsz.robot < 0) {
-        ps->reach = pg_max(ps->reach, cfg->rsz_radius);
+    th.reach = ps.ex.min_distance;
+    if (ps.ex.pair_rsz.robot < 0) {
+        th.reach = pg_max(th.reach, cfg->rsz_radius);
     }
-    if (ps->speed > 0.0) {
-        ps->reach = pg_max(ps->reach, ps->d_common);
+    if (ps.speed > 0.0) {
+        th.reach = pg_max(th.reach, ps.d_common);
     }
-    if ((ps->at_rest != 0) && (ex->orb_ratio >= 0.0)) {
+    if ((ps.at_rest != 0) && (ps.ex.orb_ratio >= 0.0)) {
         /* at rest every ratio is 0 */
-        ps->orb_reach = 0.0;
-    } else if ((!(ex->orb_ratio >= PG_TINY)) || (!(ps->speed >= PG_TINY))) {
-        ps->orb_reach = 1.0e9;
-    } else if ((ps->orb_for < ex->orb_ratio) || (ps->orb_for > ex->orb_ratio)) {
-        ps->orb_reach = pg_clamp((ps->speed * (1.0 + (2.0 * PG_SLACK))) / ex->orb_ratio,
-                                 2.0 * PG_MIN_DISTANCE, 1.0e9);
-        ps->orb_for = ex->orb_ratio;
+        th.orb_reach = 0.0;
+    } else if ((!(ps.ex.orb_ratio >= PG_TINY)) || (!(ps.speed >= PG_TINY))) {
+        th.orb_reach = 1.0e9;
+    } else if ((th.orb_for < ps.ex.orb_ratio) || (th.orb_for > ps.ex.orb_ratio)) {
+        th.orb_reach = pg_clamp((ps.speed * (1.0 + (2.0 * PG_SLACK))) / ps.ex.orb_ratio,
+                                2.0 * PG_MIN_DISTANCE, 1.0e9);
+        th.orb_for = ps.ex.orb_ratio;
     } else {
         /* the best is unchanged: so is its reach */
     }
-    w = (pg_max(ps->reach, ps->orb_reach) + margin_max) * (1.0 + PG_SLACK);
-    ps->far2 = w * w;
+    w = (pg_max(th.reach, th.orb_reach) + margin_max) * (1.0 + PG_SLACK);
+    th.far2 = w * w;
+    return th;
 }
 
-/* Every law on the pair (ps->r, h) that may change an extreme (p = xh - x, n2 = |p|^2); returns
- * 1 when an extreme that a threshold of ps depends on changed. */
-static int pair_detail(const PgConfig* cfg, const PgInput* in, const PgKeypoints* kp,
-                        uint32_t h, const double p[3], double n2, PgPointScan* ps, PgExtremes* ex)
+/* The best orb ratio after the pair (r, h): best, or the pair's ratio if larger. */
+typedef struct {
+    double ratio;
+    PgPair pair;
+    int changed; /* 1 when the pair's ratio is larger */
+} PgOrbBest;
+
+/*@ requires valid: \valid_read(cfg) && \valid_read(in);
+    requires ready: pg_ready(cfg, in);
+    requires index: r < in->n_robot && r < PG_MAX_ROBOT_POINTS && h < in->n_human &&
+                    h < PG_MAX_KEYPOINTS;
+    exits never: \false;
+    assigns errno;
+ */
+static PgOrbBest pair_orb(const PgConfig* cfg, const PgInput* in, uint32_t r, uint32_t h,
+                          PgOffset p, double n2, PgOrbBest best)
 {
+    const double* x = in->robot_pos[r];
+    const double* v = in->robot_vel[r];
     const double* xh = in->human_pos[h];
     const double m = keypoint_margin(cfg, in, h);
-    const uint32_t fast = keypoint_fast(kp, h);
+    PgOrbBest b = best;
+    /*@ assert pair: pg_robot_ok(in, r) && pg_keypoint_ok(cfg, in, h); */
+    b.changed = 0;
+    if (orb_may_exceed(p, n2, offset_dot(v, p), m, b.ratio) != 0) {
+        const double u = pg_orb_ratio(x, v, xh, m);
+        if (u > b.ratio) {
+            b.ratio = u;
+            b.pair = pair_make(r, h);
+            b.changed = 1;
+        }
+    }
+    return b;
+}
+
+/* Every law on the pair (ps.r, h) that may change an extreme (p = xh - x, n2 = |p|^2, fast the
+ * keypoint's fast flag); ps.changed says whether an extreme that a threshold of ps depends on
+ * changed. */
+/*@ requires valid: \valid_read(cfg) && \valid_read(in);
+    requires ready: pg_ready(cfg, in);
+    requires index: h < in->n_human && h < PG_MAX_KEYPOINTS && ps.r < in->n_robot &&
+                    ps.r < PG_MAX_ROBOT_POINTS;
+    requires state: pg_ps_ok(ps, in, ps.r, in->n_human);
+    exits never: \false;
+    assigns errno;
+    ensures state: pg_ps_ok(\result, in, ps.r, in->n_human);
+ */
+static PgPointScan pair_detail(const PgConfig* cfg, const PgInput* in, uint32_t h, uint32_t fast,
+                               PgOffset p, double n2, PgPointScan ps)
+{
+    PgPointScan s = ps;
+    const double m = keypoint_margin(cfg, in, h);
     int ssm_exact = 0;
-    int changed = 0;
-    double reach = ex->min_distance;
-    if ((ps->speed > 0.0) && (fast == 1u)) {
+    double reach = s.ex.min_distance;
+    s.changed = 0;
+    if ((s.speed > 0.0) && (fast == 1u)) {
         ssm_exact = 1;
     }
     /* the distance is needed where it may set the minimum, enter the zone or the SSM */
-    if (ex->pair_rsz.robot < 0) {
+    if (s.ex.pair_rsz.robot < 0) {
         reach = pg_max(reach, cfg->rsz_radius);
     }
-    if ((ps->speed > 0.0) && (fast == 0u)) {
-        reach = pg_max(reach, ps->d_common);
+    if ((s.speed > 0.0) && (fast == 0u)) {
+        reach = pg_max(reach, s.d_common);
     }
-    if ((ssm_exact != 0) || (maybe_closer(n2, m, pg_max(reach, ps->orb_reach)) != 0)) {
+    if ((ssm_exact != 0) || (maybe_closer(n2, m, pg_max(reach, s.th.orb_reach)) != 0)) {
         /* impulse orb: the blends are monotone, keep the largest ratio, blend once later */
-        if (orb_may_exceed(p, n2, pg_dot3(ps->v, p), m, ex->orb_ratio) != 0) {
-            const double u = pg_orb_ratio(ps->x, ps->v, xh, m);
-            if (u > ex->orb_ratio) {
-                ex->orb_ratio = u;
-                ex->pair_io = pair_make(ps->r, h);
-                changed = 1;
-            }
-        }
+        PgOrbBest ob;
+        ob.ratio = s.ex.orb_ratio;
+        ob.pair = s.ex.pair_io;
+        ob.changed = 0;
+        ob = pair_orb(cfg, in, s.r, h, p, n2, ob);
+        s.ex.orb_ratio = ob.ratio;
+        s.ex.pair_io = ob.pair;
+        s.changed = ob.changed;
     }
     if ((ssm_exact != 0) || (maybe_closer(n2, m, reach) != 0)) {
         const double d = pair_distance(n2, m);
-        if (d < ps->near_d) {
-            ps->near_d = d;
-            ps->near = h;
+        if (d < s.near_d) {
+            s.near_d = d;
+            s.near = h;
         }
-        if (d < ex->min_distance) {
-            ex->min_distance = d;
-            changed = 1;
+        if (d < s.ex.min_distance) {
+            s.ex.min_distance = d;
+            s.changed = 1;
         }
         /* reduced speed zone: the first pair inside */
-        if ((d < cfg->rsz_radius) && (ex->pair_rsz.robot < 0)) {
-            ex->gamma_rsz = 1.0 - cfg->rsz_speed_factor;
-            ex->pair_rsz = pair_make(ps->r, h);
-            changed = 1;
+        if ((d < cfg->rsz_radius) && (s.ex.pair_rsz.robot < 0)) {
+            s.ex.gamma_rsz = 1.0 - cfg->rsz_speed_factor;
+            s.ex.pair_rsz = pair_make(s.r, h);
+            s.changed = 1;
         }
         /* speed and separation: the smallest speed limit decides (scan_point) */
         if (ssm_exact != 0) {
-            ps->limit_fast = pg_min(ps->limit_fast, pg_ssm_speed_limit(cfg, d, human_speed(cfg, in, h)));
-            ps->seen = 1;
-        } else if ((ps->speed > 0.0) && (d < ps->d_common)) {
-            ps->d_common = d;
-            ps->common = 1;
-            ps->seen = 1;
-            changed = 1;
+            s.limit_fast = pg_min(s.limit_fast, pg_ssm_speed_limit(cfg, d, human_speed(cfg, in, h)));
+            s.seen = 1;
+        } else if ((s.speed > 0.0) && (d < s.d_common)) {
+            s.d_common = d;
+            s.common = 1;
+            s.seen = 1;
+            s.changed = 1;
         } else {
             /* nothing more for this pair */
         }
     }
-    return changed;
+    return s;
 }
 
 /* The distance beyond which no keypoint of the shared SSM constants can raise gamma_ssm above
@@ -292,6 +432,10 @@ static int pair_detail(const PgConfig* cfg, const PgInput* in, const PgKeypoints
  * absorbs that many times over. S_p(V) has nonnegative terms (relative rounding below 5 eps),
  * so (1 + 1e-6) S_p(V) computed is at least S_p(V). pg_ssm_speed_limit computed is monotone in
  * the distance, so a larger distance gives a limit at least as large. */
+/*@ requires valid: \valid_read(cfg);
+    exits never: \false;
+    assigns \nothing;
+ */
 static double ssm_reach(const PgConfig* cfg, double speed, double best)
 {
     const double a = cfg->ssm_deceleration;
@@ -307,46 +451,64 @@ static double ssm_reach(const PgConfig* cfg, double speed, double best)
  * changes nothing; the others go to pair_detail, after which the thresholds are renewed.
  * The SSM limit of the shared constants is evaluated only where a keypoint of them set d_common:
  * otherwise d_common is ssm_reach, whose limit cannot raise gamma_ssm (ssm_reach). */
-static void scan_point(const PgConfig* cfg, const PgInput* in, const PgKeypoints* kp, uint32_t r,
-                       PgExtremes* ex, PgSsmBest* sb)
+/*@ requires valid: \valid_read(cfg) && \valid_read(in);
+    requires ready: pg_ready(cfg, in);
+    requires keypoints: kp.n == in->n_human && kp.n <= PG_MAX_KEYPOINTS;
+    requires index: r < in->n_robot && r < PG_MAX_ROBOT_POINTS;
+    requires state: pg_ex_ok(ex, in->n_robot, in->n_human);
+    exits never: \false;
+    assigns errno;
+    ensures state: pg_ex_ok(\result, in->n_robot, in->n_human);
+ */
+static PgExtremes scan_point(const PgConfig* cfg, const PgInput* in, PgKeypoints kp, uint32_t r,
+                             PgExtremes ex)
 {
     PgPointScan ps;
     uint32_t own = 0u;
     uint32_t h;
+    ps.ex = ex;
     ps.r = r;
     ps.x = in->robot_pos[r];
     ps.v = in->robot_vel[r];
-    ps.speed = sqrt(pg_norm2(ps.v));
-    ps.at_rest = 0;
-    if ((!(fabs(ps.v[0]) > 0.0)) && (!(fabs(ps.v[1]) > 0.0)) && (!(fabs(ps.v[2]) > 0.0))) {
-        ps.at_rest = 1;
-    }
+    ps.speed = point_speed(ps.v);
+    ps.at_rest = point_at_rest(ps.v);
     ps.d_common = 1.0e9;
     ps.common = 0;
     if (ps.speed > 0.0) {
-        ps.d_common = ssm_reach(cfg, ps.speed, ex->gamma_ssm);
+        ps.d_common = ssm_reach(cfg, ps.speed, ex.gamma_ssm);
     }
     ps.limit_fast = 1.0e9;
-    ps.orb_reach = 1.0e9;
-    ps.orb_for = 0.0;
+    ps.th.orb_reach = 1.0e9;
+    ps.th.orb_for = 0.0;
     ps.seen = 0;
     ps.near_d = 1.0e9;
     ps.near = 0u;
-    if ((ps.speed > 0.0) && (kp->any_fast != 0u)) {
+    ps.changed = 0;
+    if ((ps.speed > 0.0) && (kp.any_fast != 0u)) {
         own = 1u;
     }
-    point_reach(cfg, ex, kp->margin_max, &ps);
-    for (h = 0u; h < kp->n; ++h) {
+    ps.th = point_reach(cfg, kp.margin_max, ps);
+    /*@ loop invariant idx: 0 <= h <= kp.n;
+        loop invariant state: pg_ps_ok(ps, in, r, in->n_human);
+        loop assigns h, ps, errno;
+        loop variant kp.n - h;
+     */
+    for (h = 0u; h < kp.n; ++h) {
         const double* xh = in->human_pos[h];
-        const double p[3] = {xh[0] - ps.x[0], xh[1] - ps.x[1], xh[2] - ps.x[2]};
-        const double n2 = pg_dot3(p, p);
-        if ((!(n2 > ps.far2)) || ((own != 0u) && (keypoint_fast(kp, h) != 0u))) {
-            if (pair_detail(cfg, in, kp, h, p, n2, &ps, ex) != 0) {
-                point_reach(cfg, ex, kp->margin_max, &ps);
+        PgOffset p;
+        double n2;
+        p.c[0] = xh[0] - ps.x[0];
+        p.c[1] = xh[1] - ps.x[1];
+        p.c[2] = xh[2] - ps.x[2];
+        n2 = (p.c[0] * p.c[0]) + (p.c[1] * p.c[1]) + (p.c[2] * p.c[2]);
+        if ((!(n2 > ps.th.far2)) || ((own != 0u) && (kp.fast[h] != 0u))) {
+            ps = pair_detail(cfg, in, h, kp.fast[h], p, n2, ps);
+            if (ps.changed != 0) {
+                ps.th = point_reach(cfg, kp.margin_max, ps);
             }
         }
     }
-    ex->near[r] = ps.near;
+    ps.ex.near[r] = ps.near;
     /* the largest share of the intended speed above the allowed one: the limit is monotone in
      * the distance for the shared constants, and the share is monotone in the limit */
     if ((ps.speed > 0.0) && (ps.seen != 0)) {
@@ -357,13 +519,57 @@ static void scan_point(const PgConfig* cfg, const PgInput* in, const PgKeypoints
             limit = pg_min(pg_ssm_speed_limit(cfg, ps.d_common, cfg->ssm_human_speed), limit);
         }
         const double g = pg_clamp(1.0 - (limit / ps.speed), 0.0, 1.0);
-        if (g > ex->gamma_ssm) {
-            ex->gamma_ssm = g;
-            sb->robot = (int32_t)r;
-            sb->d_common = ps.d_common;
-            sb->limit = limit;
+        if (g > ps.ex.gamma_ssm) {
+            ps.ex.gamma_ssm = g;
+            ps.ex.ssm_robot = (int32_t)r;
+            ps.ex.ssm_d_common = ps.d_common;
+            ps.ex.ssm_limit = limit;
         }
     }
+    return ps.ex;
+}
+
+/* The distance within which a pair of the shared constants can give the gamma_ssm of robot
+ * point ex.ssm_robot at speed (ssm_pair). */
+/*@ requires valid: \valid_read(cfg);
+    exits never: \false;
+    assigns errno;
+ */
+static double ssm_pair_reach(const PgConfig* cfg, PgExtremes ex, double speed)
+{
+    const double a = cfg->ssm_deceleration;
+    const double b = cfg->ssm_reaction_time + (cfg->ssm_human_speed / a);
+    const double c =
+        (cfg->ssm_human_speed * cfg->ssm_reaction_time) + cfg->ssm_intrusion + cfg->ssm_robot_uncertainty;
+    const double delta =
+        1.0e-9 * (ex.ssm_limit + speed + (a * b) + 1.0) * sqrt((b * b) + (700.0 / a));
+    return pg_max(pg_min(ex.ssm_d_common, 1.0e3), c) + delta;
+}
+
+/* 1 when the pair (r, h) gives gamma_ssm >= best for robot point r at speed (ssm_pair). */
+/*@ requires valid: \valid_read(cfg) && \valid_read(in);
+    requires ready: pg_ready(cfg, in);
+    requires index: r < in->n_robot && r < PG_MAX_ROBOT_POINTS && h < in->n_human &&
+                    h < PG_MAX_KEYPOINTS;
+    exits never: \false;
+    assigns errno;
+ */
+static int ssm_pair_hit(const PgConfig* cfg, const PgInput* in, uint32_t r, uint32_t h,
+                        uint32_t fast, double reach, double speed, double best)
+{
+    int hit = 0;
+    double n2;
+    double m;
+    n2 = pg_dist2(in->robot_pos[r], in->human_pos[h]);
+    m = keypoint_margin(cfg, in, h);
+    if ((fast == 1u) || (maybe_closer(n2, m, reach) != 0)) {
+        const double limit = pg_ssm_speed_limit(cfg, pair_distance(n2, m), human_speed(cfg, in, h));
+        const double g = pg_clamp(1.0 - (limit / speed), 0.0, 1.0);
+        if (g >= best) {
+            hit = 1;
+        }
+    }
+    return hit;
 }
 
 /* The first keypoint of the robot point that decided gamma_ssm whose pair gives exactly that
@@ -371,49 +577,81 @@ static void scan_point(const PgConfig* cfg, const PgInput* in, const PgKeypoints
  * smallest one, so if its distance is within delta of max(d_common, c); delta bounds that
  * rounding over the slope of S_p^-1, which is at least 1 / sqrt(b^2 + 700 / a) for distances
  * below 350 m (positions are within 100 m). Every other pair is evaluated exactly. */
-static void ssm_pair(const PgConfig* cfg, const PgInput* in, const PgKeypoints* kp,
-                     const PgSsmBest* sb, PgExtremes* ex)
+/*@ requires valid: \valid_read(cfg) && \valid_read(in);
+    requires ready: pg_ready(cfg, in);
+    requires keypoints: kp.n == in->n_human && kp.n <= PG_MAX_KEYPOINTS;
+    requires index: 0 <= ex.ssm_robot < in->n_robot && ex.ssm_robot < PG_MAX_ROBOT_POINTS;
+    exits never: \false;
+    assigns errno;
+ */
+static PgPair ssm_pair(const PgConfig* cfg, const PgInput* in, PgKeypoints kp, PgExtremes ex)
 {
-    const uint32_t r = (uint32_t)sb->robot;
-    const double* x = in->robot_pos[r];
-    const double speed = sqrt(pg_norm2(in->robot_vel[r]));
-    const double a = cfg->ssm_deceleration;
-    const double b = cfg->ssm_reaction_time + (cfg->ssm_human_speed / a);
-    const double c =
-        (cfg->ssm_human_speed * cfg->ssm_reaction_time) + cfg->ssm_intrusion + cfg->ssm_robot_uncertainty;
-    const double delta =
-        1.0e-9 * (sb->limit + speed + (a * b) + 1.0) * sqrt((b * b) + (700.0 / a));
-    const double reach = pg_max(pg_min(sb->d_common, 1.0e3), c) + delta;
+    const uint32_t r = (uint32_t)ex.ssm_robot;
+    const double speed = point_speed(in->robot_vel[r]);
+    const double reach = ssm_pair_reach(cfg, ex, speed);
+    PgPair pair = ex.pair_ssm;
     uint32_t h;
-    for (h = 0u; (h < kp->n) && (ex->pair_ssm.robot < 0); ++h) {
-        const double n2 = pg_dist2(x, in->human_pos[h]);
-        const double m = keypoint_margin(cfg, in, h);
-        if ((keypoint_fast(kp, h) == 1u) || (maybe_closer(n2, m, reach) != 0)) {
-            const double limit = pg_ssm_speed_limit(cfg, pair_distance(n2, m), human_speed(cfg, in, h));
-            const double g = pg_clamp(1.0 - (limit / speed), 0.0, 1.0);
-            if (g >= ex->gamma_ssm) {
-                ex->pair_ssm = pair_make(r, h);
-            }
+    /*@ loop invariant idx: 0 <= h <= kp.n;
+        loop assigns h, pair, errno;
+        loop variant kp.n - h;
+     */
+    for (h = 0u; (h < kp.n) && (pair.robot < 0); ++h) {
+        if (ssm_pair_hit(cfg, in, r, h, kp.fast[h], reach, speed, ex.gamma_ssm) != 0) {
+            pair = pair_make(r, h);
         }
     }
+    return pair;
 }
 
 /* Fewer keypoints than this leave a seed nothing to skip that would pay for it. */
 #define PG_SEED_MIN_KEYPOINTS 8u
 
+/* The largest window proximity so far, and its pair. */
+typedef struct {
+    double psi;
+    PgPair pair;
+} PgPsiBest;
+
+/* pg_window_psi of the window of robot point r and keypoint h of margin m. */
+/*@ requires valid: \valid_read(cfg) && \valid_read(in);
+    requires ready: pg_ready(cfg, in);
+    requires index: r < in->n_window_points && r < PG_MAX_ROBOT_POINTS && h < in->n_human &&
+                    h < PG_MAX_KEYPOINTS;
+    requires margin: pg_in(m, (double)0.0, (double)PG_LIMIT_MARGIN);
+    exits never: \false;
+    assigns errno;
+ */
+static double window_psi_at(const PgConfig* cfg, const PgInput* in, uint32_t r, uint32_t h,
+                            double m)
+{
+    const uint32_t n_samples = cfg->window_n + 1u;
+    /*@ assert window: pg_window_row_ok(in, r, n_samples) && pg_keypoint_ok(cfg, in, h); */
+    /*@ assert weights: pg_alpha_ok(&cfg->alpha[0], n_samples); */
+    return pg_window_psi(in->window[r], n_samples, in->human_pos[h], m, cfg->alpha);
+}
+
 /* Weighted proximity over all keypoints for the window of robot point r. A keypoint at distance
  * g from the samples' bounding box has every sample distance >= g, so psi <= S / (g - m) with
  * S the sum of the weights: if that cannot exceed the best psi, the keypoint is skipped. With
  * at least PG_SEED_MIN_KEYPOINTS keypoints, the keypoint found nearest to robot point r
- * (ex->near[r]) is evaluated first, as a seed, and every keypoint is also tested against the
- * seed's psi. Both tests are strict (their slack puts a skipped keypoint's psi below the psi it
- * is tested against), so a skipped keypoint's psi is below one that some keypoint has: it is
- * neither the largest nor tied with it, and the scan in order keeps the largest psi and the
- * first keypoint with it, as evaluating every keypoint would. The seed never skips itself, and
- * its psi is used again at its turn. */
-static void scan_window(const PgConfig* cfg, const PgInput* in, const PgKeypoints* kp, uint32_t r,
-                        double alpha_sum, PgExtremes* ex)
+ * (near, from scan_point) is evaluated first, as a seed, and every keypoint is also tested
+ * against the seed's psi. Both tests are strict (their slack puts a skipped keypoint's psi below
+ * the psi it is tested against), so a skipped keypoint's psi is below one that some keypoint
+ * has: it is neither the largest nor tied with it, and the scan in order keeps the largest psi
+ * and the first keypoint with it, as evaluating every keypoint would. The seed never skips
+ * itself, and its psi is used again at its turn. */
+/*@ requires valid: \valid_read(cfg) && \valid_read(in);
+    requires ready: pg_ready(cfg, in);
+    requires index: r < in->n_window_points && r < PG_MAX_ROBOT_POINTS;
+    requires keypoints: n == in->n_human && n <= PG_MAX_KEYPOINTS;
+    requires near: near == 0 || near < in->n_human;
+    exits never: \false;
+    assigns errno;
+ */
+static PgPsiBest scan_window(const PgConfig* cfg, const PgInput* in, uint32_t r, uint32_t n,
+                             double alpha_sum, uint32_t near, PgPsiBest best)
 {
+    PgPsiBest e = best;
     const uint32_t n_samples = cfg->window_n + 1u;
     double lo[3];
     double hi[3];
@@ -426,38 +664,57 @@ static void scan_window(const PgConfig* cfg, const PgInput* in, const PgKeypoint
     uint32_t i;
     uint32_t j;
     /* bounding box of the samples */
+    /*@ loop invariant idx: 0 <= j <= 3;
+        loop assigns j, lo[0 .. 2], hi[0 .. 2];
+        loop variant 3 - j;
+     */
     for (j = 0u; j < 3u; ++j) {
         lo[j] = in->window[r][0][j];
         hi[j] = in->window[r][0][j];
     }
+    /*@ loop invariant idx: 1 <= i <= n_samples;
+        loop assigns i, j, lo[0 .. 2], hi[0 .. 2];
+        loop variant n_samples - i;
+     */
     for (i = 1u; (i < n_samples) && (i < PG_MAX_SAMPLES); ++i) {
+        /*@ loop invariant idx: 0 <= j <= 3;
+            loop assigns j, lo[0 .. 2], hi[0 .. 2];
+            loop variant 3 - j;
+         */
         for (j = 0u; j < 3u; ++j) {
             lo[j] = pg_min(lo[j], in->window[r][i][j]);
             hi[j] = pg_max(hi[j], in->window[r][i][j]);
         }
     }
-    if (kp->n >= PG_SEED_MIN_KEYPOINTS) {
-        seed = ex->near[r];
-        seed_psi = pg_window_psi(in->window[r], n_samples, in->human_pos[seed],
-                                 keypoint_margin(cfg, in, seed), cfg->alpha);
+    if (n >= PG_SEED_MIN_KEYPOINTS) {
+        seed = near;
+        seed_psi = window_psi_at(cfg, in, r, seed, keypoint_margin(cfg, in, seed));
         /* psi >= S / 350 for distances below 350 m: the floor only keeps the quotient finite */
         seed_quota = (alpha_sum * (1.0 + (2.0 * PG_SLACK))) / pg_max(seed_psi, 1.0e-100);
     }
-    for (h = 0u; h < kp->n; ++h) {
+    /*@ loop invariant idx: 0 <= h <= n;
+        loop assigns h, j, e, quota, quota_for, errno;
+        loop variant n - h;
+     */
+    for (h = 0u; h < n; ++h) {
         const double* xh = in->human_pos[h];
         const double m = keypoint_margin(cfg, in, h);
         double g2 = 0.0;
         int skip = 0;
+        /*@ loop invariant idx: 0 <= j <= 3;
+            loop assigns j, g2;
+            loop variant 3 - j;
+         */
         for (j = 0u; j < 3u; ++j) {
             const double gap = pg_max(pg_max(lo[j] - xh[j], xh[j] - hi[j]), 0.0);
             g2 += gap * gap;
         }
-        if (ex->psi > (alpha_sum * 1.0e-9)) {
+        if (e.psi > (alpha_sum * 1.0e-9)) {
             double reach;
             /* every sample is at least quota away when psi <= S (1 + 2e-6) / quota <= best */
-            if (!(quota_for >= ex->psi) || !(quota_for <= ex->psi)) {
-                quota = (alpha_sum * (1.0 + (2.0 * PG_SLACK))) / ex->psi;
-                quota_for = ex->psi;
+            if (!(quota_for >= e.psi) || !(quota_for <= e.psi)) {
+                quota = (alpha_sum * (1.0 + (2.0 * PG_SLACK))) / e.psi;
+                quota_for = e.psi;
             }
             reach = quota + m;
             if ((reach >= PG_TINY) && ((g2 * (1.0 - (3.0 * PG_SLACK))) >= (reach * reach))) {
@@ -472,53 +729,132 @@ static void scan_window(const PgConfig* cfg, const PgInput* in, const PgKeypoint
         if (skip == 0) {
             double psi = seed_psi;
             if (h != seed) {
-                psi = pg_window_psi(in->window[r], n_samples, xh, m, cfg->alpha);
+                psi = window_psi_at(cfg, in, r, h, m);
             }
-            if (psi > ex->psi) {
-                ex->psi = psi;
-                ex->pair_pw = pair_make(r, h);
+            if (psi > e.psi) {
+                e.psi = psi;
+                e.pair = pair_make(r, h);
             }
         }
     }
+    return e;
+}
+
+/* The fused gamma (pg_fuse's output is the only memory its caller's scan writes, here its own). */
+/*@ requires args: pg_fusion_ok(beta_io, beta_pw, fusion) && pg_unit(gamma_io) && pg_unit(gamma_pw);
+    exits never: \false;
+    assigns \nothing;
+    ensures range: pg_unit(\result);
+ */
+static double fuse_gammas(double gamma_io, double gamma_pw, double beta_io, double beta_pw,
+                          PgFusion fusion)
+{
+    double fused = 1.0;
+    (void)pg_fuse(gamma_io, gamma_pw, beta_io, beta_pw, fusion, &fused);
+    return fused;
+}
+
+/* The final guard: anything outside [0, 1] (or NaN) brakes fully. */
+/*@ exits never: \false;
+    assigns \nothing;
+    ensures range: pg_unit(\result);
+ */
+static double final_guard(double gamma)
+{
+    return ((gamma >= 0.0) && (gamma <= 1.0)) ? gamma : 1.0;
+}
+
+/* Writes the laws' part of *out (after every value is computed, so that the provers see the
+ * writes apart from the arithmetic). */
+/*@ requires valid: \valid(out);
+    requires laws: pg_unit(gamma_io) && pg_unit(gamma_pw) && pg_unit(fused);
+    requires applied: pg_unit(applied);
+    requires baselines: pg_unit(ex.gamma_ssm) && pg_unit(ex.gamma_rsz);
+    exits never: \false;
+    assigns out->gamma_io, out->gamma_pw, out->gamma_ssm, out->gamma_rsz, out->gamma_fused,
+            out->gamma, out->orb_ratio, out->psi, out->min_distance, out->pair_io, out->pair_pw,
+            out->pair_ssm, out->pair_rsz;
+    ensures range: pg_unit(out->gamma) && pg_unit(out->gamma_io) && pg_unit(out->gamma_pw) &&
+                   pg_unit(out->gamma_ssm) && pg_unit(out->gamma_rsz) &&
+                   pg_unit(out->gamma_fused);
+ */
+static void output_laws(double gamma_io, double gamma_pw, double fused, double applied,
+                        PgExtremes ex, PgOutput* out)
+{
+    out->gamma_io = gamma_io;
+    out->gamma_pw = gamma_pw;
+    out->gamma_ssm = ex.gamma_ssm;
+    out->gamma_rsz = ex.gamma_rsz;
+    out->gamma_fused = fused;
+    out->gamma = applied;
+    out->orb_ratio = ex.orb_ratio;
+    out->psi = ex.psi;
+    out->min_distance = ex.min_distance;
+    out->pair_io = ex.pair_io;
+    out->pair_pw = ex.pair_pw;
+    out->pair_ssm = ex.pair_ssm;
+    out->pair_rsz = ex.pair_rsz;
 }
 
 /* The law's gammas from the extremes; the fused gamma; the applied gamma. */
-static void evaluate(const PgConfig* cfg, const PgExtremes* ex, PgOutput* out)
+/*@ requires valid: \valid_read(cfg) && \valid(out);
+    requires sep: \separated(out, cfg);
+    requires config: pg_valid_config(cfg);
+    requires gammas: pg_unit(ex.gamma_ssm) && pg_unit(ex.gamma_rsz);
+    exits never: \false;
+    assigns out->gamma_io, out->gamma_pw, out->gamma_ssm, out->gamma_rsz, out->gamma_fused,
+            out->gamma, out->orb_ratio, out->psi, out->min_distance, out->pair_io, out->pair_pw,
+            out->pair_ssm, out->pair_rsz, errno;
+    ensures range: pg_unit(out->gamma) && pg_unit(out->gamma_io) && pg_unit(out->gamma_pw) &&
+                   pg_unit(out->gamma_ssm) && pg_unit(out->gamma_rsz) &&
+                   pg_unit(out->gamma_fused);
+ */
+static void evaluate(const PgConfig* cfg, PgExtremes ex, PgOutput* out)
 {
+    /* the parameters are read first, and *out is written last (fewer facts for the provers) */
+    const PgLaw law = cfg->law;
+    const uint32_t ssm_floor = cfg->ssm_floor;
+    const PgFusion fusion = cfg->fusion;
+    const double beta_io = cfg->beta_io;
+    const double beta_pw = cfg->beta_pw;
+    const double kappa_in = cfg->kappa_in;
+    const double kappa_out = cfg->kappa_out;
+    const double r_in_h = cfg->r_in_h;
+    const double r_out_h = cfg->r_out_h;
+    const uint32_t window_n = cfg->window_n;
+    const PgOrbSource orb_source = cfg->orb_source;
     double alpha_sum = 0.0;
-    double fused = 1.0;
     double gamma = 1.0;
+    double gamma_io;
+    double gamma_pw;
+    double fused;
     uint32_t i;
-    for (i = 0u; i <= cfg->window_n; ++i) {
+    /*@ assert params: pg_fusion_ok(beta_io, beta_pw, fusion) && pg_kappa_ok(kappa_in, kappa_out); */
+    /*@ loop invariant idx: 0 <= i <= window_n + 1;
+        loop assigns i, alpha_sum;
+        loop variant window_n + 1 - i;
+     */
+    for (i = 0u; i <= window_n; ++i) {
         alpha_sum += cfg->alpha[i];
     }
-    out->gamma_io = (cfg->orb_source == PG_ORB_SHAPED)
-                        ? pg_orb_shaped(ex->orb_ratio, cfg->kappa_in, cfg->kappa_out)
-                        : pg_orb_blend(ex->orb_ratio, cfg->kappa_in, cfg->kappa_out);
-    out->gamma_pw = pg_window_blend(ex->psi, alpha_sum / cfg->r_in_h, alpha_sum / cfg->r_out_h);
-    out->gamma_ssm = ex->gamma_ssm;
-    out->gamma_rsz = ex->gamma_rsz;
-    (void)pg_fuse(out->gamma_io, out->gamma_pw, cfg->beta_io, cfg->beta_pw, cfg->fusion, &fused);
-    out->gamma_fused = fused;
+    if (orb_source == PG_ORB_SHAPED) {
+        gamma_io = pg_orb_shaped(ex.orb_ratio, kappa_in, kappa_out);
+    } else {
+        gamma_io = pg_orb_blend(ex.orb_ratio, kappa_in, kappa_out);
+    }
+    gamma_pw = pg_window_blend(ex.psi, alpha_sum / r_in_h, alpha_sum / r_out_h);
+    fused = fuse_gammas(gamma_io, gamma_pw, beta_io, beta_pw, fusion);
     /* the law that drives the phase */
-    if (cfg->law == PG_LAW_SSM) {
-        gamma = out->gamma_ssm;
-    } else if (cfg->law == PG_LAW_RSZ) {
-        gamma = out->gamma_rsz;
-    } else if (cfg->law == PG_LAW_NONE) {
+    if (law == PG_LAW_SSM) {
+        gamma = ex.gamma_ssm;
+    } else if (law == PG_LAW_RSZ) {
+        gamma = ex.gamma_rsz;
+    } else if (law == PG_LAW_NONE) {
         gamma = 0.0;
     } else {
-        gamma = (cfg->ssm_floor == 1u) ? pg_max(fused, out->gamma_ssm) : fused;
+        gamma = (ssm_floor == 1u) ? pg_max(fused, ex.gamma_ssm) : fused;
     }
-    /* final guard: anything outside [0, 1] (or NaN) brakes fully */
-    out->gamma = ((gamma >= 0.0) && (gamma <= 1.0)) ? gamma : 1.0;
-    out->orb_ratio = ex->orb_ratio;
-    out->psi = ex->psi;
-    out->min_distance = ex->min_distance;
-    out->pair_io = ex->pair_io;
-    out->pair_pw = ex->pair_pw;
-    out->pair_ssm = ex->pair_ssm;
-    out->pair_rsz = ex->pair_rsz;
+    output_laws(gamma_io, gamma_pw, fused, final_guard(gamma), ex, out);
 }
 
 /* Every law over every pair, fused: every field of *out but the status and the phase. */
@@ -537,9 +873,12 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
 {
     PgExtremes ex;
     PgKeypoints kp;
-    PgSsmBest sb;
     double alpha_sum = 0.0;
     uint32_t r;
+    /*@ loop invariant idx: 0 <= r <= cfg->window_n + 1;
+        loop assigns r, alpha_sum;
+        loop variant cfg->window_n + 1 - r;
+     */
     for (r = 0u; r <= cfg->window_n; ++r) {
         alpha_sum += cfg->alpha[r];
     }
@@ -551,6 +890,11 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     ex.gamma_ssm = 0.0;
     ex.gamma_rsz = 0.0;
     ex.min_distance = 1.0e9;
+    /*@ loop invariant idx: 0 <= r <= PG_MAX_ROBOT_POINTS;
+        loop invariant zero: \forall integer k; 0 <= k < r ==> ex.near[k] == 0;
+        loop assigns r, ex.near[0 .. PG_MAX_ROBOT_POINTS - 1];
+        loop variant PG_MAX_ROBOT_POINTS - r;
+     */
     for (r = 0u; r < PG_MAX_ROBOT_POINTS; ++r) {
         ex.near[r] = 0u;
     }
@@ -558,21 +902,36 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     ex.pair_pw = pg_pair_none;
     ex.pair_ssm = pg_pair_none;
     ex.pair_rsz = pg_pair_none;
-    keypoints_prepare(cfg, in, &kp);
-    sb.robot = -1;
-    sb.d_common = 1.0e9;
-    sb.limit = 0.0;
+    ex.ssm_robot = -1;
+    ex.ssm_d_common = 1.0e9;
+    ex.ssm_limit = 0.0;
+    kp = keypoints_prepare(cfg, in);
     /* the counts were checked (pg_step_ready); the second bounds state it locally */
+    /*@ loop invariant idx: 0 <= r <= in->n_robot;
+        loop invariant state: pg_ex_ok(ex, in->n_robot, in->n_human);
+        loop assigns r, ex, errno;
+        loop variant in->n_robot - r;
+     */
     for (r = 0u; (r < in->n_robot) && (r < PG_MAX_ROBOT_POINTS); ++r) {
-        scan_point(cfg, in, &kp, r, &ex, &sb);
+        ex = scan_point(cfg, in, kp, r, ex);
     }
-    if (sb.robot >= 0) {
-        ssm_pair(cfg, in, &kp, &sb, &ex);
+    if (ex.ssm_robot >= 0) {
+        ex.pair_ssm = ssm_pair(cfg, in, kp, ex);
     }
+    /*@ loop invariant idx: 0 <= r <= in->n_window_points;
+        loop invariant state: pg_ex_ok(ex, in->n_robot, in->n_human);
+        loop assigns r, ex, errno;
+        loop variant in->n_window_points - r;
+     */
     for (r = 0u; (r < in->n_window_points) && (r < PG_MAX_ROBOT_POINTS); ++r) {
-        scan_window(cfg, in, &kp, r, alpha_sum, &ex);
+        PgPsiBest best;
+        best.psi = ex.psi;
+        best.pair = ex.pair_pw;
+        best = scan_window(cfg, in, r, kp.n, alpha_sum, ex.near[r], best);
+        ex.psi = best.psi;
+        ex.pair_pw = best.pair;
     }
-    evaluate(cfg, &ex, out);
+    evaluate(cfg, ex, out);
 }
 
 /* A tick whose checks all pass writes nothing before the laws: the fail-safe output and the
