@@ -24,15 +24,15 @@ PG_FC_BUILD := $(BUILD)/frama
 # the logic definitions are read before every kernel source; C compilers never see them
 PG_FC_CPP := -cpp-extra-args="-Ikernel/include -Ikernel/src -Iproofs/eva -include proofs/acsl/pg_logic.h"
 PG_FC_KERNEL := $(KERNEL_SRC)
-# the sources whose functions carry proved contracts; in pg_step.c only pg_step is proved, from
-# the stated contract of step_laws: the scan over pairs (PG_WP_SKIP_FCT) is skipped, and run_wp.py
-# lists each of its functions as not in the run with its reason (proofs/README.md)
+# the sources whose functions carry proved contracts (every function of each source is in the run)
 PG_WP_SOURCES ?= kernel/src/pg_check.c kernel/src/pg_config.c kernel/src/pg_orb.c \
   kernel/src/pg_window.c kernel/src/pg_fuse.c kernel/src/pg_ssm.c kernel/src/pg_phase.c \
   kernel/src/pg_status.c kernel/src/pg_version.c kernel/src/pg_input_clear.c \
   kernel/src/pg_path.c kernel/src/pg_input_check.c kernel/src/pg_step_checks.c \
   kernel/src/pg_step.c
-PG_WP_SKIP_FCT ?= step_laws,keypoints_prepare,scan_point,pair_detail,ssm_pair,scan_window,evaluate,human_speed,pair_distance,pair_make,keypoint_margin,keypoint_fast,maybe_closer,orb_may_exceed,point_reach,ssm_reach
+# functions whose contracts the run does not prove (-wp-skip-fct; run_wp.py lists each in wp.json
+# as not in the run, with its reason from proofs/wp/unproved.json, and wp.json is then not ok)
+PG_WP_SKIP_FCT ?=
 PG_WP_TIMEOUT ?= 5
 PG_WP_PAR ?= 2
 # WP sessions at once, each over a shard of PG_WP_SOURCES (-wp-par is shared out between them):
@@ -47,11 +47,13 @@ PG_WP_CACHE_DIR ?= proofs/wp/cache
 # longer prover times for a few functions whose goals need them (cvc5 answers "unknown" when its
 # per-check limit runs out): the IEEE quotients of fuse_weight and rate_used, proved in 9 to 20 s;
 # the mean of two weights; pg_window_pair's loop invariants and one assertion of
-# pg_phase_advance_valid (3 to 10 s). The replay from the cache is not slower.
-PG_WP_FCT_TIMEOUT ?= fuse_weight:30,rate_used:30,fuse_mean:20,pg_window_pair:20,pg_phase_advance_valid:20,pg_orb_blend:20,pg_orb_shaped:20,pg_window_blend:20,pg_orb_ratio:60,pg_orb_pair:20,pg_check_kappa:20,orb_thresholds_ok:20,pg_path_fill_point:20,pg_step_checks:30,pg_step_advance:20,pg_step:30
+# pg_phase_advance_valid (3 to 10 s); in pg_step's scan over pairs, pair_detail's state
+# postcondition (30 s) and goals of 5 to 15 s in the other scan functions. The replay from the
+# cache is not slower.
+PG_WP_FCT_TIMEOUT ?= fuse_weight:30,rate_used:30,fuse_mean:20,pg_window_pair:20,pg_phase_advance_valid:20,pg_orb_blend:20,pg_orb_shaped:20,pg_window_blend:20,pg_orb_ratio:60,pg_orb_pair:20,pg_check_kappa:20,orb_thresholds_ok:20,pg_path_fill_point:20,pg_step_checks:30,pg_step_advance:20,pg_step:30,pair_detail:60,scan_point:30,scan_window:20,step_laws:20,window_psi_at:20,evaluate:20,pair_orb:20,keypoints_prepare:10,ssm_pair_hit:10,ssm_pair:10
 PG_WP_COMMON := -wp -wp-rte -warn-special-float none -wp-prover $(PG_WP_PROVERS) \
   -wp-timeout $(PG_WP_TIMEOUT) -wp-fct-timeout $(PG_WP_FCT_TIMEOUT) -wp-par $(PG_WP_PAR) \
-  -wp-skip-fct $(PG_WP_SKIP_FCT) \
+  $(if $(PG_WP_SKIP_FCT),-wp-skip-fct $(PG_WP_SKIP_FCT)) \
   -wp-no-warn-memory-model \
   -wp-cache $(PG_WP_CACHE) -wp-cache-dir $(PG_WP_CACHE_DIR)
 PG_EVA_OPTS ?= -eva-precision 1 -eva-split-return auto -eva-warn-undefined-pointer-comparison none
@@ -60,9 +62,7 @@ PG_EVA_JOBS ?= 2
 export PG_EVA_JOBS
 
 # Both are gated: Eva (0 alarms, 2.5 to 5 min on one core) and WP replayed from the committed
-# cache (about 15 min in two sessions). WP proves every goal of its run but pg_step's contract is
-# not in the run (listed in wp.json with its reason), so proofs-wp fails and with it make proofs;
-# .ci/run reports that status without hiding it.
+# cache (about 15 min in two sessions): every goal of every function of PG_WP_SOURCES proved.
 PROOF_TARGETS += proofs-eva proofs-wp
 
 .PHONY: proofs-eva proofs-wp proofs-wp-real proofs-frama-clean
