@@ -40,8 +40,6 @@ typedef struct {
     double gamma_ssm;
     double gamma_rsz;
     double min_distance;
-    uint32_t near[PG_MAX_ROBOT_POINTS]; /* per robot point the keypoint nearest to it among the
-                                         * pairs whose distance was evaluated, else 0 */
     PgPair pair_io;
     PgPair pair_pw;
     PgPair pair_ssm;
@@ -49,6 +47,8 @@ typedef struct {
     int32_t ssm_robot;   /* the robot point whose best pair decided gamma_ssm, else -1 */
     double ssm_d_common; /* [m] its smallest distance to a keypoint of the shared constants */
     double ssm_limit;    /* [m/s] its SSM limit (for finding that pair afterwards: ssm_pair) */
+    uint32_t near;       /* the keypoint nearest to the robot point scanned last, among the pairs
+                          * whose distance was evaluated, else 0 (the seed of its window) */
 } PgExtremes;
 
 /* Per tick: fast[h] = 1 when keypoint h has a measured speed above ssm_human_speed, which gives
@@ -67,6 +67,13 @@ typedef struct {
     double c[3];
 } PgOffset;
 
+/* The robot point a scan_point runs for. */
+typedef struct {
+    uint32_t r;
+    double speed; /* [m/s] |v| */
+    int at_rest;  /* 1 when every component of v is 0 */
+} PgPoint;
+
 /* The thresholds of one robot point's scan (point_reach). */
 typedef struct {
     double orb_reach; /* [m] beyond this distance no pair beats the best orb ratio */
@@ -75,39 +82,42 @@ typedef struct {
     double far2;      /* [m^2] beyond this squared distance a pair changes nothing */
 } PgReach;
 
-/* What scan_point keeps for one robot point while it runs over the keypoints. */
+/* What the pairs of one robot point may change (pair_detail) while scan_point runs over the
+ * keypoints: the extremes a pair decides and the SSM candidate. It is kept small (below the
+ * size up to which gcc's scalar replacement keeps a struct in registers at -O2), so that passing
+ * it by value copies nothing at run time. */
 typedef struct {
-    PgExtremes ex;     /* the extremes over the pairs so far */
-    PgReach th;        /* the thresholds from them */
-    uint32_t r;
-    const double* x;
-    const double* v;
-    double speed;      /* [m/s] |v| */
-    int at_rest;       /* 1 when every component of v is 0 */
-    double d_common;   /* [m] smallest distance to a keypoint of the shared SSM constants, or
-                        * ssm_reach if none is closer: beyond it no pair can raise gamma_ssm */
-    int common;        /* 1 once a keypoint of the shared constants set d_common */
-    double limit_fast; /* [m/s] smallest SSM limit over keypoints of their own constants */
-    int seen;          /* 1 once a keypoint gave an SSM candidate */
-    double near_d;     /* [m] smallest distance evaluated */
-    uint32_t near;     /* its keypoint, else 0 */
-    int changed;       /* pair_detail: 1 when an extreme that a threshold depends on changed */
+    double orb_ratio;    /* the extremes so far (PgExtremes) */
+    double min_distance;
+    double gamma_rsz;
+    PgPair pair_io;
+    PgPair pair_rsz;
+    double d_common;     /* [m] smallest distance to a keypoint of the shared SSM constants, or
+                          * ssm_reach if none is closer: beyond it no pair can raise gamma_ssm */
+    double limit_fast;   /* [m/s] smallest SSM limit over keypoints of their own constants */
+    double near_d;       /* [m] smallest distance evaluated */
+    uint32_t near;       /* its keypoint, else 0 */
+    int common;          /* 1 once a keypoint of the shared constants set d_common */
+    int seen;            /* 1 once a keypoint gave an SSM candidate */
+    int changed;         /* pair_detail: 1 when an extreme that a threshold depends on changed */
 } PgPointScan;
 
 
 /* What the scan keeps true of its state (WP, proofs/README.md). pg_ready: the configuration and
- * input pg_step_ready accepted. pg_ex_ok: the extremes' gammas are gammas, the SSM's robot point
- * is one (or -1), and a nearest keypoint is a keypoint (or 0). pg_ps_ok: the scan of robot point
- * r, its position and velocity, a nearest keypoint and a shared-constants distance within their
- * ranges, and the extremes. */
+ * input pg_step_ready accepted. pg_pair_at: and (r, h) a pair of it. pg_ex_ok: the extremes'
+ * gammas are gammas, the SSM's robot point is one (or -1), and a nearest keypoint is a keypoint
+ * (or 0). pg_ps_ok: the same of one robot point's scan, and a shared-constants distance that was
+ * set within range. */
 /*@ predicate pg_ready(PgConfig *c, PgInput *in) = pg_valid_config(c) && pg_input_ok(c, in);
+    predicate pg_pair_at(PgConfig *c, PgInput *in, integer r, integer h) =
+      pg_ready(c, in) && 0 <= r < in->n_robot && r < PG_MAX_ROBOT_POINTS &&
+      0 <= h < in->n_human && h < PG_MAX_KEYPOINTS;
     predicate pg_ex_ok(PgExtremes ex, integer n_robot, integer n) =
       pg_unit(ex.gamma_ssm) && pg_unit(ex.gamma_rsz) && -1 <= ex.ssm_robot < n_robot &&
-      (\forall integer r; 0 <= r < PG_MAX_ROBOT_POINTS ==> (ex.near[r] == 0 || ex.near[r] < n));
-    predicate pg_ps_ok(PgPointScan ps, PgInput *in, integer r, integer n) =
-      ps.r == r && ps.x == &in->robot_pos[r][0] && ps.v == &in->robot_vel[r][0] &&
-      (ps.near == 0 || ps.near < n) && (ps.common != 0 ==> pg_mag(ps.d_common, (double)1.0e3)) &&
-      pg_ex_ok(ps.ex, in->n_robot, n);
+      (ex.near == 0 || ex.near < n);
+    predicate pg_ps_ok(PgPointScan ps, integer n) =
+      pg_unit(ps.gamma_rsz) && (ps.near == 0 || ps.near < n) &&
+      (ps.common != 0 ==> pg_mag(ps.d_common, (double)1.0e3));
  */
 
 /*@ requires fits: robot <= 2147483647 && human <= 2147483647;
@@ -279,40 +289,41 @@ static int orb_may_exceed(PgOffset p, double n2, double dot, double margin, doub
     return may;
 }
 
-/* The thresholds of ps from the extremes so far: reach for the distance laws (minimum, zone,
- * SSM), orb_reach from the orb ratio being at most |v| / d (beyond |v| (1 + 2e-6) / best no
- * pair beats the best), and far2, the squared distance beyond which a keypoint of margin at most
- * margin_max is certainly beyond both. */
+/* The thresholds of robot point pt's scan from its state ps and its thresholds th: reach for the
+ * distance laws (minimum, zone, SSM), orb_reach from the orb ratio being at most |v| / d (beyond
+ * |v| (1 + 2e-6) / best no pair beats the best), and far2, the squared distance beyond which a
+ * keypoint of margin at most margin_max is certainly beyond both. */
 /*@ requires valid: \valid_read(cfg);
     exits never: \false;
     assigns \nothing;
  */
-static PgReach point_reach(const PgConfig* cfg, double margin_max, PgPointScan ps)
+static PgReach point_reach(const PgConfig* cfg, double margin_max, PgPoint pt, PgPointScan ps,
+                           PgReach th)
 {
-    PgReach th = ps.th;
+    PgReach t = th;
     double w;
-    th.reach = ps.ex.min_distance;
-    if (ps.ex.pair_rsz.robot < 0) {
-        th.reach = pg_max(th.reach, cfg->rsz_radius);
+    t.reach = ps.min_distance;
+    if (ps.pair_rsz.robot < 0) {
+        t.reach = pg_max(t.reach, cfg->rsz_radius);
     }
-    if (ps.speed > 0.0) {
-        th.reach = pg_max(th.reach, ps.d_common);
+    if (pt.speed > 0.0) {
+        t.reach = pg_max(t.reach, ps.d_common);
     }
-    if ((ps.at_rest != 0) && (ps.ex.orb_ratio >= 0.0)) {
+    if ((pt.at_rest != 0) && (ps.orb_ratio >= 0.0)) {
         /* at rest every ratio is 0 */
-        th.orb_reach = 0.0;
-    } else if ((!(ps.ex.orb_ratio >= PG_TINY)) || (!(ps.speed >= PG_TINY))) {
-        th.orb_reach = 1.0e9;
-    } else if ((th.orb_for < ps.ex.orb_ratio) || (th.orb_for > ps.ex.orb_ratio)) {
-        th.orb_reach = pg_clamp((ps.speed * (1.0 + (2.0 * PG_SLACK))) / ps.ex.orb_ratio,
-                                2.0 * PG_MIN_DISTANCE, 1.0e9);
-        th.orb_for = ps.ex.orb_ratio;
+        t.orb_reach = 0.0;
+    } else if ((!(ps.orb_ratio >= PG_TINY)) || (!(pt.speed >= PG_TINY))) {
+        t.orb_reach = 1.0e9;
+    } else if ((t.orb_for < ps.orb_ratio) || (t.orb_for > ps.orb_ratio)) {
+        t.orb_reach = pg_clamp((pt.speed * (1.0 + (2.0 * PG_SLACK))) / ps.orb_ratio,
+                               2.0 * PG_MIN_DISTANCE, 1.0e9);
+        t.orb_for = ps.orb_ratio;
     } else {
         /* the best is unchanged: so is its reach */
     }
-    w = (pg_max(th.reach, th.orb_reach) + margin_max) * (1.0 + PG_SLACK);
-    th.far2 = w * w;
-    return th;
+    w = (pg_max(t.reach, t.orb_reach) + margin_max) * (1.0 + PG_SLACK);
+    t.far2 = w * w;
+    return t;
 }
 
 /* The best orb ratio after the pair (r, h): best, or the pair's ratio if larger. */
@@ -322,10 +333,10 @@ typedef struct {
     int changed; /* 1 when the pair's ratio is larger */
 } PgOrbBest;
 
+/* (p = xh - x, n2 = |p|^2; the margin is read again, which the compiler merges with
+ * pair_detail's reading: nothing is written between them) */
 /*@ requires valid: \valid_read(cfg) && \valid_read(in);
-    requires ready: pg_ready(cfg, in);
-    requires index: r < in->n_robot && r < PG_MAX_ROBOT_POINTS && h < in->n_human &&
-                    h < PG_MAX_KEYPOINTS;
+    requires pair: pg_pair_at(cfg, in, r, h);
     exits never: \false;
     assigns errno;
  */
@@ -350,45 +361,44 @@ static PgOrbBest pair_orb(const PgConfig* cfg, const PgInput* in, uint32_t r, ui
     return b;
 }
 
-/* Every law on the pair (ps.r, h) that may change an extreme (p = xh - x, n2 = |p|^2, fast the
- * keypoint's fast flag); ps.changed says whether an extreme that a threshold of ps depends on
- * changed. */
+/* Every law on the pair (pt.r, h) that may change an extreme (p = xh - x, n2 = |p|^2, fast the
+ * keypoint's fast flag, orb_reach the scan's); ps.changed says whether an extreme that a
+ * threshold depends on changed. */
 /*@ requires valid: \valid_read(cfg) && \valid_read(in);
-    requires ready: pg_ready(cfg, in);
-    requires index: h < in->n_human && h < PG_MAX_KEYPOINTS && ps.r < in->n_robot &&
-                    ps.r < PG_MAX_ROBOT_POINTS;
-    requires state: pg_ps_ok(ps, in, ps.r, in->n_human);
+    requires pair: pg_pair_at(cfg, in, pt.r, h);
+    requires state: pg_ps_ok(ps, in->n_human);
     exits never: \false;
     assigns errno;
-    ensures state: pg_ps_ok(\result, in, ps.r, in->n_human);
+    ensures state: pg_ps_ok(\result, in->n_human);
  */
-static PgPointScan pair_detail(const PgConfig* cfg, const PgInput* in, uint32_t h, uint32_t fast,
-                               PgOffset p, double n2, PgPointScan ps)
+static PgPointScan pair_detail(const PgConfig* cfg, const PgInput* in, PgPoint pt, uint32_t h,
+                               uint32_t fast, double orb_reach, PgOffset p, double n2,
+                               PgPointScan ps)
 {
     PgPointScan s = ps;
     const double m = keypoint_margin(cfg, in, h);
     int ssm_exact = 0;
-    double reach = s.ex.min_distance;
+    double reach = s.min_distance;
     s.changed = 0;
-    if ((s.speed > 0.0) && (fast == 1u)) {
+    if ((pt.speed > 0.0) && (fast == 1u)) {
         ssm_exact = 1;
     }
     /* the distance is needed where it may set the minimum, enter the zone or the SSM */
-    if (s.ex.pair_rsz.robot < 0) {
+    if (s.pair_rsz.robot < 0) {
         reach = pg_max(reach, cfg->rsz_radius);
     }
-    if ((s.speed > 0.0) && (fast == 0u)) {
+    if ((pt.speed > 0.0) && (fast == 0u)) {
         reach = pg_max(reach, s.d_common);
     }
-    if ((ssm_exact != 0) || (maybe_closer(n2, m, pg_max(reach, s.th.orb_reach)) != 0)) {
+    if ((ssm_exact != 0) || (maybe_closer(n2, m, pg_max(reach, orb_reach)) != 0)) {
         /* impulse orb: the blends are monotone, keep the largest ratio, blend once later */
         PgOrbBest ob;
-        ob.ratio = s.ex.orb_ratio;
-        ob.pair = s.ex.pair_io;
+        ob.ratio = s.orb_ratio;
+        ob.pair = s.pair_io;
         ob.changed = 0;
-        ob = pair_orb(cfg, in, s.r, h, p, n2, ob);
-        s.ex.orb_ratio = ob.ratio;
-        s.ex.pair_io = ob.pair;
+        ob = pair_orb(cfg, in, pt.r, h, p, n2, ob);
+        s.orb_ratio = ob.ratio;
+        s.pair_io = ob.pair;
         s.changed = ob.changed;
     }
     if ((ssm_exact != 0) || (maybe_closer(n2, m, reach) != 0)) {
@@ -397,21 +407,21 @@ static PgPointScan pair_detail(const PgConfig* cfg, const PgInput* in, uint32_t 
             s.near_d = d;
             s.near = h;
         }
-        if (d < s.ex.min_distance) {
-            s.ex.min_distance = d;
+        if (d < s.min_distance) {
+            s.min_distance = d;
             s.changed = 1;
         }
         /* reduced speed zone: the first pair inside */
-        if ((d < cfg->rsz_radius) && (s.ex.pair_rsz.robot < 0)) {
-            s.ex.gamma_rsz = 1.0 - cfg->rsz_speed_factor;
-            s.ex.pair_rsz = pair_make(s.r, h);
+        if ((d < cfg->rsz_radius) && (s.pair_rsz.robot < 0)) {
+            s.gamma_rsz = 1.0 - cfg->rsz_speed_factor;
+            s.pair_rsz = pair_make(pt.r, h);
             s.changed = 1;
         }
         /* speed and separation: the smallest speed limit decides (scan_point) */
         if (ssm_exact != 0) {
             s.limit_fast = pg_min(s.limit_fast, pg_ssm_speed_limit(cfg, d, human_speed(cfg, in, h)));
             s.seen = 1;
-        } else if ((s.speed > 0.0) && (d < s.d_common)) {
+        } else if ((pt.speed > 0.0) && (d < s.d_common)) {
             s.d_common = d;
             s.common = 1;
             s.seen = 1;
@@ -421,6 +431,28 @@ static PgPointScan pair_detail(const PgConfig* cfg, const PgInput* in, uint32_t 
         }
     }
     return s;
+}
+
+/* The shared SSM constants: S_p(v) = v^2 / (2a) + b v + c is the protective separation distance
+ * of a keypoint at the configured speed bound (pg_ssm_speed_limit). */
+typedef struct {
+    double a;
+    double b;
+    double c;
+} PgSsmTerms;
+
+/*@ requires valid: \valid_read(cfg);
+    exits never: \false;
+    assigns \nothing;
+ */
+static PgSsmTerms ssm_terms(const PgConfig* cfg)
+{
+    PgSsmTerms t;
+    t.a = cfg->ssm_deceleration;
+    t.b = cfg->ssm_reaction_time + (cfg->ssm_human_speed / t.a);
+    t.c = (cfg->ssm_human_speed * cfg->ssm_reaction_time) + cfg->ssm_intrusion +
+          cfg->ssm_robot_uncertainty;
+    return t;
 }
 
 /* The distance beyond which no keypoint of the shared SSM constants can raise gamma_ssm above
@@ -438,12 +470,10 @@ static PgPointScan pair_detail(const PgConfig* cfg, const PgInput* in, uint32_t 
  */
 static double ssm_reach(const PgConfig* cfg, double speed, double best)
 {
-    const double a = cfg->ssm_deceleration;
-    const double b = cfg->ssm_reaction_time + (cfg->ssm_human_speed / a);
-    const double c =
-        (cfg->ssm_human_speed * cfg->ssm_reaction_time) + cfg->ssm_intrusion + cfg->ssm_robot_uncertainty;
-    const double v = ((speed * (1.0 - best)) * (1.0 + PG_SLACK)) + (1.0e-9 * ((a * b) + a + 701.0));
-    return (((v * v) / (2.0 * a)) + (b * v) + c) * (1.0 + PG_SLACK);
+    const PgSsmTerms t = ssm_terms(cfg);
+    const double v =
+        ((speed * (1.0 - best)) * (1.0 + PG_SLACK)) + (1.0e-9 * ((t.a * t.b) + t.a + 701.0));
+    return (((v * v) / (2.0 * t.a)) + (t.b * v) + t.c) * (1.0 + PG_SLACK);
 }
 
 /* Orb ratio, distance, RSZ and the SSM candidate of robot point r over all keypoints. The loop
@@ -463,70 +493,83 @@ static double ssm_reach(const PgConfig* cfg, double speed, double best)
 static PgExtremes scan_point(const PgConfig* cfg, const PgInput* in, PgKeypoints kp, uint32_t r,
                              PgExtremes ex)
 {
+    const double* x = in->robot_pos[r];
+    PgExtremes e = ex;
+    PgPoint pt;
     PgPointScan ps;
+    PgReach th;
     uint32_t own = 0u;
     uint32_t h;
-    ps.ex = ex;
-    ps.r = r;
-    ps.x = in->robot_pos[r];
-    ps.v = in->robot_vel[r];
-    ps.speed = point_speed(ps.v);
-    ps.at_rest = point_at_rest(ps.v);
+    pt.r = r;
+    pt.speed = point_speed(in->robot_vel[r]);
+    pt.at_rest = point_at_rest(in->robot_vel[r]);
+    ps.orb_ratio = ex.orb_ratio;
+    ps.min_distance = ex.min_distance;
+    ps.gamma_rsz = ex.gamma_rsz;
+    ps.pair_io = ex.pair_io;
+    ps.pair_rsz = ex.pair_rsz;
     ps.d_common = 1.0e9;
-    ps.common = 0;
-    if (ps.speed > 0.0) {
-        ps.d_common = ssm_reach(cfg, ps.speed, ex.gamma_ssm);
+    if (pt.speed > 0.0) {
+        ps.d_common = ssm_reach(cfg, pt.speed, ex.gamma_ssm);
     }
+    ps.common = 0;
     ps.limit_fast = 1.0e9;
-    ps.th.orb_reach = 1.0e9;
-    ps.th.orb_for = 0.0;
     ps.seen = 0;
     ps.near_d = 1.0e9;
     ps.near = 0u;
     ps.changed = 0;
-    if ((ps.speed > 0.0) && (kp.any_fast != 0u)) {
+    th.orb_reach = 1.0e9;
+    th.orb_for = 0.0;
+    th.reach = 0.0;
+    th.far2 = 0.0;
+    if ((pt.speed > 0.0) && (kp.any_fast != 0u)) {
         own = 1u;
     }
-    ps.th = point_reach(cfg, kp.margin_max, ps);
+    th = point_reach(cfg, kp.margin_max, pt, ps, th);
     /*@ loop invariant idx: 0 <= h <= kp.n;
-        loop invariant state: pg_ps_ok(ps, in, r, in->n_human);
-        loop assigns h, ps, errno;
+        loop invariant state: pg_ps_ok(ps, in->n_human);
+        loop assigns h, ps, th, errno;
         loop variant kp.n - h;
      */
     for (h = 0u; h < kp.n; ++h) {
         const double* xh = in->human_pos[h];
         PgOffset p;
         double n2;
-        p.c[0] = xh[0] - ps.x[0];
-        p.c[1] = xh[1] - ps.x[1];
-        p.c[2] = xh[2] - ps.x[2];
+        p.c[0] = xh[0] - x[0];
+        p.c[1] = xh[1] - x[1];
+        p.c[2] = xh[2] - x[2];
         n2 = (p.c[0] * p.c[0]) + (p.c[1] * p.c[1]) + (p.c[2] * p.c[2]);
-        if ((!(n2 > ps.th.far2)) || ((own != 0u) && (kp.fast[h] != 0u))) {
-            ps = pair_detail(cfg, in, h, kp.fast[h], p, n2, ps);
+        if ((!(n2 > th.far2)) || ((own != 0u) && (kp.fast[h] != 0u))) {
+            ps = pair_detail(cfg, in, pt, h, kp.fast[h], th.orb_reach, p, n2, ps);
             if (ps.changed != 0) {
-                ps.th = point_reach(cfg, kp.margin_max, ps);
+                th = point_reach(cfg, kp.margin_max, pt, ps, th);
             }
         }
     }
-    ps.ex.near[r] = ps.near;
+    e.orb_ratio = ps.orb_ratio;
+    e.min_distance = ps.min_distance;
+    e.gamma_rsz = ps.gamma_rsz;
+    e.pair_io = ps.pair_io;
+    e.pair_rsz = ps.pair_rsz;
+    e.near = ps.near;
     /* the largest share of the intended speed above the allowed one: the limit is monotone in
      * the distance for the shared constants, and the share is monotone in the limit */
-    if ((ps.speed > 0.0) && (ps.seen != 0)) {
+    if ((pt.speed > 0.0) && (ps.seen != 0)) {
         /* where no keypoint of the shared constants set d_common it is ssm_reach, whose limit
          * cannot raise gamma_ssm (ssm_reach): only the keypoints of their own constants count */
         double limit = ps.limit_fast;
         if (ps.common != 0) {
             limit = pg_min(pg_ssm_speed_limit(cfg, ps.d_common, cfg->ssm_human_speed), limit);
         }
-        const double g = pg_clamp(1.0 - (limit / ps.speed), 0.0, 1.0);
-        if (g > ps.ex.gamma_ssm) {
-            ps.ex.gamma_ssm = g;
-            ps.ex.ssm_robot = (int32_t)r;
-            ps.ex.ssm_d_common = ps.d_common;
-            ps.ex.ssm_limit = limit;
+        const double g = pg_clamp(1.0 - (limit / pt.speed), 0.0, 1.0);
+        if (g > e.gamma_ssm) {
+            e.gamma_ssm = g;
+            e.ssm_robot = (int32_t)r;
+            e.ssm_d_common = ps.d_common;
+            e.ssm_limit = limit;
         }
     }
-    return ps.ex;
+    return e;
 }
 
 /* The distance within which a pair of the shared constants can give the gamma_ssm of robot
@@ -537,20 +580,15 @@ static PgExtremes scan_point(const PgConfig* cfg, const PgInput* in, PgKeypoints
  */
 static double ssm_pair_reach(const PgConfig* cfg, PgExtremes ex, double speed)
 {
-    const double a = cfg->ssm_deceleration;
-    const double b = cfg->ssm_reaction_time + (cfg->ssm_human_speed / a);
-    const double c =
-        (cfg->ssm_human_speed * cfg->ssm_reaction_time) + cfg->ssm_intrusion + cfg->ssm_robot_uncertainty;
-    const double delta =
-        1.0e-9 * (ex.ssm_limit + speed + (a * b) + 1.0) * sqrt((b * b) + (700.0 / a));
-    return pg_max(pg_min(ex.ssm_d_common, 1.0e3), c) + delta;
+    const PgSsmTerms t = ssm_terms(cfg);
+    const double delta = 1.0e-9 * (ex.ssm_limit + speed + (t.a * t.b) + 1.0) *
+                         sqrt((t.b * t.b) + (700.0 / t.a));
+    return pg_max(pg_min(ex.ssm_d_common, 1.0e3), t.c) + delta;
 }
 
 /* 1 when the pair (r, h) gives gamma_ssm >= best for robot point r at speed (ssm_pair). */
 /*@ requires valid: \valid_read(cfg) && \valid_read(in);
-    requires ready: pg_ready(cfg, in);
-    requires index: r < in->n_robot && r < PG_MAX_ROBOT_POINTS && h < in->n_human &&
-                    h < PG_MAX_KEYPOINTS;
+    requires pair: pg_pair_at(cfg, in, r, h);
     exits never: \false;
     assigns errno;
  */
@@ -796,7 +834,8 @@ static void output_laws(double gamma_io, double gamma_pw, double fused, double a
     out->pair_rsz = ex.pair_rsz;
 }
 
-/* The law's gammas from the extremes; the fused gamma; the applied gamma. */
+/* The law's gammas from the extremes (alpha_sum the sum of the window weights); the fused gamma;
+ * the applied gamma. */
 /*@ requires valid: \valid_read(cfg) && \valid(out);
     requires sep: \separated(out, cfg);
     requires config: pg_valid_config(cfg);
@@ -809,7 +848,7 @@ static void output_laws(double gamma_io, double gamma_pw, double fused, double a
                    pg_unit(out->gamma_ssm) && pg_unit(out->gamma_rsz) &&
                    pg_unit(out->gamma_fused);
  */
-static void evaluate(const PgConfig* cfg, PgExtremes ex, PgOutput* out)
+static void evaluate(const PgConfig* cfg, double alpha_sum, PgExtremes ex, PgOutput* out)
 {
     /* the parameters are read first, and *out is written last (fewer facts for the provers) */
     const PgLaw law = cfg->law;
@@ -821,22 +860,12 @@ static void evaluate(const PgConfig* cfg, PgExtremes ex, PgOutput* out)
     const double kappa_out = cfg->kappa_out;
     const double r_in_h = cfg->r_in_h;
     const double r_out_h = cfg->r_out_h;
-    const uint32_t window_n = cfg->window_n;
     const PgOrbSource orb_source = cfg->orb_source;
-    double alpha_sum = 0.0;
     double gamma = 1.0;
     double gamma_io;
     double gamma_pw;
     double fused;
-    uint32_t i;
     /*@ assert params: pg_fusion_ok(beta_io, beta_pw, fusion) && pg_kappa_ok(kappa_in, kappa_out); */
-    /*@ loop invariant idx: 0 <= i <= window_n + 1;
-        loop assigns i, alpha_sum;
-        loop variant window_n + 1 - i;
-     */
-    for (i = 0u; i <= window_n; ++i) {
-        alpha_sum += cfg->alpha[i];
-    }
     if (orb_source == PG_ORB_SHAPED) {
         gamma_io = pg_orb_shaped(ex.orb_ratio, kappa_in, kappa_out);
     } else {
@@ -873,6 +902,7 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
 {
     PgExtremes ex;
     PgKeypoints kp;
+    uint32_t near[PG_MAX_ROBOT_POINTS] = {0}; /* per robot point its ex.near */
     double alpha_sum = 0.0;
     uint32_t r;
     /*@ loop invariant idx: 0 <= r <= cfg->window_n + 1;
@@ -890,14 +920,7 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     ex.gamma_ssm = 0.0;
     ex.gamma_rsz = 0.0;
     ex.min_distance = 1.0e9;
-    /*@ loop invariant idx: 0 <= r <= PG_MAX_ROBOT_POINTS;
-        loop invariant zero: \forall integer k; 0 <= k < r ==> ex.near[k] == 0;
-        loop assigns r, ex.near[0 .. PG_MAX_ROBOT_POINTS - 1];
-        loop variant PG_MAX_ROBOT_POINTS - r;
-     */
-    for (r = 0u; r < PG_MAX_ROBOT_POINTS; ++r) {
-        ex.near[r] = 0u;
-    }
+    ex.near = 0u;
     ex.pair_io = pg_pair_none;
     ex.pair_pw = pg_pair_none;
     ex.pair_ssm = pg_pair_none;
@@ -909,11 +932,14 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     /* the counts were checked (pg_step_ready); the second bounds state it locally */
     /*@ loop invariant idx: 0 <= r <= in->n_robot;
         loop invariant state: pg_ex_ok(ex, in->n_robot, in->n_human);
-        loop assigns r, ex, errno;
+        loop invariant near: \forall integer k; 0 <= k < PG_MAX_ROBOT_POINTS ==>
+                               (near[k] == 0 || near[k] < in->n_human);
+        loop assigns r, ex, near[0 .. PG_MAX_ROBOT_POINTS - 1], errno;
         loop variant in->n_robot - r;
      */
     for (r = 0u; (r < in->n_robot) && (r < PG_MAX_ROBOT_POINTS); ++r) {
         ex = scan_point(cfg, in, kp, r, ex);
+        near[r] = ex.near;
     }
     if (ex.ssm_robot >= 0) {
         ex.pair_ssm = ssm_pair(cfg, in, kp, ex);
@@ -927,11 +953,11 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
         PgPsiBest best;
         best.psi = ex.psi;
         best.pair = ex.pair_pw;
-        best = scan_window(cfg, in, r, kp.n, alpha_sum, ex.near[r], best);
+        best = scan_window(cfg, in, r, kp.n, alpha_sum, near[r], best);
         ex.psi = best.psi;
         ex.pair_pw = best.pair;
     }
-    evaluate(cfg, ex, out);
+    evaluate(cfg, alpha_sum, ex, out);
 }
 
 /* A tick whose checks all pass writes nothing before the laws: the fail-safe output and the
