@@ -48,9 +48,11 @@ PG_WP_CACHE_DIR ?= proofs/wp/cache
 # per-check limit runs out): the IEEE quotients of fuse_weight and rate_used, proved in 9 to 20 s;
 # the mean of two weights; pg_window_pair's loop invariants and one assertion of
 # pg_phase_advance_valid (3 to 10 s); in pg_step's scan over pairs, pair_detail's state
-# postcondition (30 s) and goals of 5 to 15 s in the other scan functions. The replay from the
-# cache is not slower.
-PG_WP_FCT_TIMEOUT ?= fuse_weight:30,rate_used:30,fuse_mean:20,pg_window_pair:20,pg_phase_advance_valid:20,pg_orb_blend:20,pg_orb_shaped:20,pg_window_blend:20,pg_orb_ratio:60,pg_orb_pair:20,pg_check_kappa:20,orb_thresholds_ok:20,pg_path_fill_point:20,pg_step_checks:30,pg_step_advance:20,pg_step:30,pair_detail:60,scan_point:30,scan_window:20,step_laws:20,window_psi_at:20,evaluate:20,pair_orb:20,keypoints_prepare:10,ssm_pair_hit:10,ssm_pair:10
+# postcondition (30 s), pg_step's precondition of pg_step_advance after the laws' writes to *out
+# (a frame proof, 35 s), the contact clauses' float steps (orb_may_exceed, point_reach, 5 to 10 s
+# idle) and goals of 5 to 15 s in the other scan functions. The replay from the cache is not
+# slower.
+PG_WP_FCT_TIMEOUT ?= fuse_weight:30,rate_used:30,fuse_mean:20,pg_window_pair:20,pg_phase_advance_valid:20,pg_orb_blend:20,pg_orb_shaped:20,pg_window_blend:20,pg_orb_ratio:60,pg_orb_pair:20,pg_check_kappa:20,orb_thresholds_ok:20,pg_path_fill_point:20,pg_step_checks:30,pg_step_advance:20,pg_step:60,pair_detail:60,scan_point:60,scan_window:20,step_laws:30,window_psi_at:20,evaluate:30,pair_orb:30,point_reach:30,orb_may_exceed:30,maybe_closer:20,point_at_rest:20,keypoints_prepare:10,ssm_pair_hit:10,ssm_pair:10
 PG_WP_COMMON := -wp -wp-rte -warn-special-float none -wp-prover $(PG_WP_PROVERS) \
   -wp-timeout $(PG_WP_TIMEOUT) -wp-fct-timeout $(PG_WP_FCT_TIMEOUT) -wp-par $(PG_WP_PAR) \
   $(if $(PG_WP_SKIP_FCT),-wp-skip-fct $(PG_WP_SKIP_FCT)) \

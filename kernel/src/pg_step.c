@@ -114,10 +114,15 @@ typedef struct {
       0 <= h < in->n_human && h < PG_MAX_KEYPOINTS;
     predicate pg_ex_ok(PgExtremes ex, integer n_robot, integer n) =
       pg_unit(ex.gamma_ssm) && pg_unit(ex.gamma_rsz) && -1 <= ex.ssm_robot < n_robot &&
-      (ex.near == 0 || ex.near < n);
+      (ex.near == 0 || ex.near < n) && \le_double(ex.orb_ratio, (double)PG_ORB_RATIO_MAX);
     predicate pg_ps_ok(PgPointScan ps, integer n) =
       pg_unit(ps.gamma_rsz) && (ps.near == 0 || ps.near < n) &&
-      (ps.common != 0 ==> pg_mag(ps.d_common, (double)1.0e3));
+      (ps.common != 0 ==> pg_mag(ps.d_common, (double)1.0e3)) &&
+      \le_double(ps.orb_ratio, (double)PG_ORB_RATIO_MAX);
+    predicate pg_capped(double u) = \eq_double(u, (double)PG_ORB_RATIO_MAX);
+    predicate pg_sq_dist(PgInput *in, integer r, integer h, double n2) =
+      \eq_double(pg_l_dist2(&in->human_pos[h][0], &in->robot_pos[r][0]), (double)0.0) ==>
+      \eq_double(n2, (double)0.0);
  */
 
 /*@ requires fits: robot <= 2147483647 && human <= 2147483647;
@@ -227,13 +232,17 @@ static double point_speed(const double v[3])
 
 /* 1 when every component of v is 0, else 0 */
 /*@ requires valid: \valid_read(v + (0 .. 2));
+    requires finite: pg_vec_finite(v);
     exits never: \false;
     assigns \nothing;
+    ensures moving: \lt_double((double)0.0, pg_l_dot3(v, v)) ==> \result == 0;
  */
 static int point_at_rest(const double v[3])
 {
     int rest = 0;
-    if ((!(fabs(v[0]) > 0.0)) && (!(fabs(v[1]) > 0.0)) && (!(fabs(v[2]) > 0.0))) {
+    if ((!(v[0] > 0.0)) && (!(v[0] < 0.0)) && (!(v[1] > 0.0)) && (!(v[1] < 0.0)) &&
+        (!(v[2] > 0.0)) && (!(v[2] < 0.0))) {
+        /*@ assert zero: pg_is_zero(v[0]) && pg_is_zero(v[1]) && pg_is_zero(v[2]); */
         rest = 1;
     }
     return rest;
@@ -243,6 +252,8 @@ static int point_at_rest(const double v[3])
  * PG_TINY the squares would leave the normal range, so such a reach is never trusted. */
 /*@ exits never: \false;
     assigns \nothing;
+    ensures contact: (\eq_double(n2, (double)0.0) && \le_double((double)1.0e-6, t) &&
+                      pg_in(margin, (double)0.0, (double)PG_LIMIT_MARGIN)) ==> \result == 1;
  */
 static int maybe_closer(double n2, double margin, double t)
 {
@@ -264,6 +275,8 @@ static int maybe_closer(double n2, double margin, double t)
  * L = n2 (1 - 1e-6) - m N with N = sqrt(3) (1 + 1e-6) max |p_i| >= |p|. */
 /*@ exits never: \false;
     assigns \nothing;
+    ensures contact: (\eq_double(n2, (double)0.0) &&
+                      pg_in(margin, (double)0.0, (double)PG_LIMIT_MARGIN)) ==> \result == 1;
  */
 static int orb_may_exceed(PgOffset p, double n2, double dot, double margin, double best)
 {
@@ -271,6 +284,7 @@ static int orb_may_exceed(PgOffset p, double n2, double dot, double margin, doub
     const double c = (margin + (2.0 * PG_MIN_DISTANCE)) * (1.0 + PG_SLACK);
     const double contact2 = c * c;
     int may = 1;
+    /*@ assert square: !\lt_double(contact2, (double)0.0); */
     int trusted = 0;
     if ((!(best > 0.0)) || (best >= PG_TINY)) {
         trusted = 1;
@@ -294,8 +308,11 @@ static int orb_may_exceed(PgOffset p, double n2, double dot, double margin, doub
  * |v| (1 + 2e-6) / best no pair beats the best), and far2, the squared distance beyond which a
  * keypoint of margin at most margin_max is certainly beyond both. */
 /*@ requires valid: \valid_read(cfg);
+    requires moving: pt.at_rest == 0 ==> \le_double((double)1.0e-6, th.orb_reach);
     exits never: \false;
     assigns \nothing;
+    ensures moving: pt.at_rest == 0 ==> \le_double((double)1.0e-6, \result.orb_reach);
+    ensures far: !\lt_double(\result.far2, (double)0.0);
  */
 static PgReach point_reach(const PgConfig* cfg, double margin_max, PgPoint pt, PgPointScan ps,
                            PgReach th)
@@ -317,6 +334,7 @@ static PgReach point_reach(const PgConfig* cfg, double margin_max, PgPoint pt, P
     } else if ((t.orb_for < ps.orb_ratio) || (t.orb_for > ps.orb_ratio)) {
         t.orb_reach = pg_clamp((pt.speed * (1.0 + (2.0 * PG_SLACK))) / ps.orb_ratio,
                                2.0 * PG_MIN_DISTANCE, 1.0e9);
+        /*@ assert moving: \le_double((double)1.0e-6, t.orb_reach); */
         t.orb_for = ps.orb_ratio;
     } else {
         /* the best is unchanged: so is its reach */
@@ -337,8 +355,13 @@ typedef struct {
  * pair_detail's reading: nothing is written between them) */
 /*@ requires valid: \valid_read(cfg) && \valid_read(in);
     requires pair: pg_pair_at(cfg, in, r, h);
+    requires dist: pg_sq_dist(in, r, h, n2);
+    requires capped: \le_double(best.ratio, (double)PG_ORB_RATIO_MAX);
     exits never: \false;
     assigns errno;
+    ensures capped: \le_double(\result.ratio, (double)PG_ORB_RATIO_MAX);
+    ensures grows: \le_double(best.ratio, \result.ratio);
+    ensures contact: pg_contact(in, r, h) ==> pg_capped(\result.ratio);
  */
 static PgOrbBest pair_orb(const PgConfig* cfg, const PgInput* in, uint32_t r, uint32_t h,
                           PgOffset p, double n2, PgOrbBest best)
@@ -349,6 +372,7 @@ static PgOrbBest pair_orb(const PgConfig* cfg, const PgInput* in, uint32_t r, ui
     const double m = keypoint_margin(cfg, in, h);
     PgOrbBest b = best;
     /*@ assert pair: pg_robot_ok(in, r) && pg_keypoint_ok(cfg, in, h); */
+    /*@ assert contact: pg_contact(in, r, h) ==> \eq_double(n2, (double)0.0); */
     b.changed = 0;
     if (orb_may_exceed(p, n2, offset_dot(v, p), m, b.ratio) != 0) {
         const double u = pg_orb_ratio(x, v, xh, m);
@@ -366,10 +390,14 @@ static PgOrbBest pair_orb(const PgConfig* cfg, const PgInput* in, uint32_t r, ui
  * threshold depends on changed. */
 /*@ requires valid: \valid_read(cfg) && \valid_read(in);
     requires pair: pg_pair_at(cfg, in, pt.r, h);
+    requires dist: pg_sq_dist(in, pt.r, h, n2);
     requires state: pg_ps_ok(ps, in->n_human);
     exits never: \false;
     assigns errno;
     ensures state: pg_ps_ok(\result, in->n_human);
+    ensures kept: pg_capped(ps.orb_ratio) ==> pg_capped(\result.orb_ratio);
+    ensures contact: (pg_contact(in, pt.r, h) && pt.at_rest == 0 &&
+                      \le_double((double)1.0e-6, orb_reach)) ==> pg_capped(\result.orb_ratio);
  */
 static PgPointScan pair_detail(const PgConfig* cfg, const PgInput* in, PgPoint pt, uint32_t h,
                                uint32_t fast, double orb_reach, PgOffset p, double n2,
@@ -489,6 +517,9 @@ static double ssm_reach(const PgConfig* cfg, double speed, double best)
     exits never: \false;
     assigns errno;
     ensures state: pg_ex_ok(\result, in->n_robot, in->n_human);
+    ensures kept: pg_capped(ex.orb_ratio) ==> pg_capped(\result.orb_ratio);
+    ensures contact: (\exists integer k; 0 <= k < in->n_human && pg_contact(in, r, k)) ==>
+                     pg_capped(\result.orb_ratio);
  */
 static PgExtremes scan_point(const PgConfig* cfg, const PgInput* in, PgKeypoints kp, uint32_t r,
                              PgExtremes ex)
@@ -500,6 +531,7 @@ static PgExtremes scan_point(const PgConfig* cfg, const PgInput* in, PgKeypoints
     PgReach th;
     uint32_t own = 0u;
     uint32_t h;
+    /*@ assert robot: pg_robot_ok(in, r); */
     pt.r = r;
     pt.speed = point_speed(in->robot_vel[r]);
     pt.at_rest = point_at_rest(in->robot_vel[r]);
@@ -528,6 +560,11 @@ static PgExtremes scan_point(const PgConfig* cfg, const PgInput* in, PgKeypoints
     th = point_reach(cfg, kp.margin_max, pt, ps, th);
     /*@ loop invariant idx: 0 <= h <= kp.n;
         loop invariant state: pg_ps_ok(ps, in->n_human);
+        loop invariant moving: pt.at_rest == 0 ==> \le_double((double)1.0e-6, th.orb_reach);
+        loop invariant far: !\lt_double(th.far2, (double)0.0);
+        loop invariant kept: pg_capped(ex.orb_ratio) ==> pg_capped(ps.orb_ratio);
+        loop invariant contact: (\exists integer k; 0 <= k < h && pg_contact(in, r, k)) ==>
+                                pg_capped(ps.orb_ratio);
         loop assigns h, ps, th, errno;
         loop variant kp.n - h;
      */
@@ -815,6 +852,7 @@ static double final_guard(double gamma)
     ensures range: pg_unit(out->gamma) && pg_unit(out->gamma_io) && pg_unit(out->gamma_pw) &&
                    pg_unit(out->gamma_ssm) && pg_unit(out->gamma_rsz) &&
                    pg_unit(out->gamma_fused);
+    ensures io: out->gamma_io == gamma_io;
  */
 static void output_laws(double gamma_io, double gamma_pw, double fused, double applied,
                         PgExtremes ex, PgOutput* out)
@@ -847,6 +885,8 @@ static void output_laws(double gamma_io, double gamma_pw, double fused, double a
     ensures range: pg_unit(out->gamma) && pg_unit(out->gamma_io) && pg_unit(out->gamma_pw) &&
                    pg_unit(out->gamma_ssm) && pg_unit(out->gamma_rsz) &&
                    pg_unit(out->gamma_fused);
+    ensures contact: (pg_capped(ex.orb_ratio) && cfg->orb_source == PG_ORB_NOMINAL) ==>
+                     pg_is_one(out->gamma_io);
  */
 static void evaluate(const PgConfig* cfg, double alpha_sum, PgExtremes ex, PgOutput* out)
 {
@@ -871,6 +911,8 @@ static void evaluate(const PgConfig* cfg, double alpha_sum, PgExtremes ex, PgOut
     } else {
         gamma_io = pg_orb_blend(ex.orb_ratio, kappa_in, kappa_out);
     }
+    /*@ assert contact: (pg_capped(ex.orb_ratio) && orb_source == PG_ORB_NOMINAL) ==>
+                        pg_is_one(gamma_io); */
     gamma_pw = pg_window_blend(ex.psi, alpha_sum / r_in_h, alpha_sum / r_out_h);
     fused = fuse_gammas(gamma_io, gamma_pw, beta_io, beta_pw, fusion);
     /* the law that drives the phase */
@@ -897,6 +939,8 @@ static void evaluate(const PgConfig* cfg, double alpha_sum, PgExtremes ex, PgOut
     ensures range: pg_unit(out->gamma) && pg_unit(out->gamma_io) && pg_unit(out->gamma_pw) &&
                    pg_unit(out->gamma_ssm) && pg_unit(out->gamma_rsz) &&
                    pg_unit(out->gamma_fused);
+    ensures contact: (\old(pg_any_contact(in)) && cfg->orb_source == PG_ORB_NOMINAL) ==>
+                     pg_is_one(out->gamma_io);
  */
 static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
 {
@@ -934,6 +978,8 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
         loop invariant state: pg_ex_ok(ex, in->n_robot, in->n_human);
         loop invariant near: \forall integer k; 0 <= k < PG_MAX_ROBOT_POINTS ==>
                                (near[k] == 0 || near[k] < in->n_human);
+        loop invariant contact: (\exists integer q, k; 0 <= q < r && 0 <= k < in->n_human &&
+                                 pg_contact(in, q, k)) ==> pg_capped(ex.orb_ratio);
         loop assigns r, ex, near[0 .. PG_MAX_ROBOT_POINTS - 1], errno;
         loop variant in->n_robot - r;
      */
@@ -946,6 +992,7 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
     }
     /*@ loop invariant idx: 0 <= r <= in->n_window_points;
         loop invariant state: pg_ex_ok(ex, in->n_robot, in->n_human);
+        loop invariant contact: pg_any_contact(in) ==> pg_capped(ex.orb_ratio);
         loop assigns r, ex, errno;
         loop variant in->n_window_points - r;
      */

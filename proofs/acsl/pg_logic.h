@@ -190,6 +190,16 @@ extern double fabs(double x);
     pg_samples_ok(&in->window[r][0], n);
 
   // keypoint h: position, radius, age (not stale) and, where measured, velocity
+  // keypoint h on robot point r (|xh - x|^2 computed as 0) while the robot point moves
+  // (v.v > 0): the contact of pg_orb_ratio's contract, for a pair of a tick's input
+  predicate pg_contact(PgInput *in, integer r, integer h) =
+    \eq_double(pg_l_dist2(&in->human_pos[h][0], &in->robot_pos[r][0]), (double)0.0) &&
+    \lt_double((double)0.0, pg_l_dot3(&in->robot_vel[r][0], &in->robot_vel[r][0]));
+
+  // some pair of the input in contact
+  predicate pg_any_contact(PgInput *in) =
+    \exists integer r, h; 0 <= r < in->n_robot && 0 <= h < in->n_human && pg_contact(in, r, h);
+
   predicate pg_keypoint_ok(PgConfig *c, PgInput *in, integer h) =
     pg_vec_mag(&in->human_pos[h][0], (double)PG_LIMIT_POSITION) &&
     pg_in(in->human_radius[h], (double)0.0, (double)PG_LIMIT_RADIUS) &&

@@ -379,6 +379,45 @@ static void skipping_edges(void)
     TC_CHECK(out.gamma_ssm > 0.0 && out.pair_ssm.human >= 0, "gamma_ssm %.17g, pair %d",
              out.gamma_ssm, (int)out.pair_ssm.human);
     (void)tc_end();
+
+    tc_begin("step skipping: a keypoint on a moving robot point, among many, gives gamma_io 1");
+    /* the contact of pg_step's contract (proved): |xh - x|^2 = 0 and v.v > 0 on one pair of
+     * many; the moving robot points each move along one axis, either way */
+    {
+        static const double dirs[6][3] = {{-0.3, 0.0, 0.0}, {0.0, 0.3, 0.0}, {0.0, -0.3, 0.0},
+                                          {0.0, 0.0, 0.3},  {0.0, 0.0, -0.3}, {0.3, 0.0, 0.0}};
+        uint32_t r;
+        uint32_t h;
+        int j;
+        edge_tick(&cfg, &g_in, 6u, 50u);
+        for (r = 0; r < 6u; ++r) {
+            g_in.robot_pos[r][0] = 0.1 * (double)r;
+            g_in.robot_pos[r][2] = 0.4;
+            for (j = 0; j < 3; ++j) {
+                g_in.robot_vel[r][j] = dirs[r][j];
+            }
+        }
+        for (h = 0; h < 50u; ++h) {
+            g_in.human_pos[h][0] = -2.0 + 0.08 * (double)h; /* a row 1 m beside the robot */
+            g_in.human_pos[h][1] = 1.0;
+            g_in.human_radius[h] = 0.02;
+        }
+        for (r = 0; r < 6u; ++r) {
+            g_in2 = g_in;
+            for (j = 0; j < 3; ++j) {
+                g_in2.human_pos[40u - r][j] = g_in2.robot_pos[r][j]; /* the contact */
+            }
+            TC_CHECK(pg_step(&cfg, &g_in2, &out) == PG_OK, "status %s",
+                     pg_status_str(out.status));
+            check_plain_scan(&cfg, &g_in2, &out);
+            TC_CHECK(tc_same(out.orb_ratio, PG_ORB_RATIO_MAX) && tc_same(out.gamma_io, 1.0),
+                     "robot point %u: orb_ratio %.17g, gamma_io %.17g", r, out.orb_ratio,
+                     out.gamma_io);
+        }
+        (void)pg_step(&cfg, &g_in, &out);
+        TC_CHECK(out.gamma_io < 1.0, "without the contact gamma_io %.17g", out.gamma_io);
+    }
+    (void)tc_end();
 }
 
 int main(int argc, char** argv)

@@ -59,6 +59,8 @@ void pg_input_clear(PgInput* in);
                      pg_unit(out->gamma_ssm) && pg_unit(out->gamma_rsz) &&
                      pg_unit(out->gamma_fused);
       ensures failsafe: \result != PG_OK ==> pg_is_one(out->gamma);
+      ensures contact: (cfg->orb_source == PG_ORB_NOMINAL && \old(pg_any_contact(in))) ==>
+                       pg_is_one(out->gamma_io);
       ensures omega: pg_in(out->omega_star, (double)0.0, cfg->omega);
       ensures phase: pg_unit(out->phase.phi);
     complete behaviors;
