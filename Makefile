@@ -37,7 +37,7 @@ help:
 	@echo "  demo    the paper's experiments replayed kinematically through the kernel"
 	@echo "  reach / reach-full   CasADi worst-case search, bounds, parameter synthesis"
 	@echo "  test-sim / experiments-sim / fuzz-sim / hypothesis-sim / replay-sim / bench-sim"
-	@echo "  install PREFIX=... / examples / bench / test-wcet / kernel-equiv BASE=rev"
+	@echo "  install PREFIX=... / examples / bench / bench-instr BASE=rev / test-wcet / kernel-equiv BASE=rev"
 	@echo "  clean   remove build outputs"
 
 setup:

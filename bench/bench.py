@@ -327,8 +327,8 @@ def build_bench(build: Path, lib: Path, casadi: list[Path], cc: str, opt: str) -
     exe = build / "bench" / "bench_kernel"
     exe.parent.mkdir(parents=True, exist_ok=True)
     flags = c_flags(opt)
-    srcs = [ROOT / "bench" / "bench_kernel.c", ROOT / "bench" / "bench_floor.c",
-            ROOT / "bench" / "bench_checks.c"]
+    srcs = [ROOT / "bench" / "bench_kernel.c", ROOT / "bench" / "bench_cases.c",
+            ROOT / "bench" / "bench_floor.c", ROOT / "bench" / "bench_checks.c"]
     # kernel/src for pg_internal.h: bench_checks.c calls pg_step's internal checks and limiter
     inc = ["-I", str(ROOT / "kernel" / "include"), "-I", str(ROOT / "kernel" / "src"),
            "-I", str(ROOT / "bench")]

@@ -134,3 +134,9 @@ TEST_TARGETS += test-wcet
 # CasADi-generated code measured in the same run, and the binding's overhead; $(OUT)/bench/bench.json
 bench: setup lib
 	@$(PY) bench/bench.py --build $(BUILD) --out $(OUT) --cc $(CC) --opt="$(PG_OPT)" --lib $(LIB_STATIC)
+
+.PHONY: bench-instr
+# instructions per pg_step tick (callgrind), working tree against revision BASE: counts that do not
+# depend on the machine's load (bench/instr.py); $(OUT)/bench/instr.json
+bench-instr: setup lib
+	@$(PY) bench/instr.py --build $(BUILD) --out $(OUT) --cc $(CC) --opt="$(PG_OPT)" --base $(BASE)

@@ -15,6 +15,6 @@ test-py:
 	  --junitxml=$(OUT)/junit/pytest.xml $(PYTEST_FLAGS)
 
 lint-py:
-	.venv/bin/ruff check bindings analysis sim tests && echo "lint-py: ruff clean"
+	.venv/bin/ruff check bindings analysis sim tests bench && echo "lint-py: ruff clean"
 
 TEST_TARGETS += test-py lint-py
