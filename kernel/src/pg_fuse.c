@@ -42,6 +42,22 @@ static double fuse_mean(double gamma_io, double gamma_pw, double beta_io, double
     return pg_clamp((w_io * gamma_io) + (w_pw * gamma_pw), 0.0, 1.0);
 }
 
+double pg_fuse_checked(double gamma_io, double gamma_pw, double beta_io, double beta_pw,
+                       PgFusion fusion)
+{
+    double g;
+    if (fusion == PG_FUSION_MAX) {
+        /* a zero weight removes its law */
+        const double g_io = (beta_io > 0.0) ? gamma_io : 0.0;
+        const double g_pw = (beta_pw > 0.0) ? gamma_pw : 0.0;
+        /* in [0, 1] already (both are): the clamp changes nothing and states the range */
+        g = pg_clamp(pg_max(g_io, g_pw), 0.0, 1.0);
+    } else {
+        g = fuse_mean(gamma_io, gamma_pw, beta_io, beta_pw);
+    }
+    return g;
+}
+
 PgStatus pg_fuse(double gamma_io, double gamma_pw, double beta_io, double beta_pw,
                  PgFusion fusion, double* gamma)
 {
@@ -61,14 +77,6 @@ PgStatus pg_fuse(double gamma_io, double gamma_pw, double beta_io, double beta_p
     if ((gamma_io < 0.0) || (gamma_io > 1.0) || (gamma_pw < 0.0) || (gamma_pw > 1.0)) {
         return PG_ERR_RANGE;
     }
-    if (fusion == PG_FUSION_MAX) {
-        /* a zero weight removes its law */
-        const double g_io = (beta_io > 0.0) ? gamma_io : 0.0;
-        const double g_pw = (beta_pw > 0.0) ? gamma_pw : 0.0;
-        /* in [0, 1] already (both are): the clamp changes nothing and states the range */
-        *gamma = pg_clamp(pg_max(g_io, g_pw), 0.0, 1.0);
-    } else {
-        *gamma = fuse_mean(gamma_io, gamma_pw, beta_io, beta_pw);
-    }
+    *gamma = pg_fuse_checked(gamma_io, gamma_pw, beta_io, beta_pw, fusion);
     return PG_OK;
 }

@@ -36,6 +36,22 @@ PgStatus pg_check_window(const double alpha[], uint32_t n_samples, double r_in, 
  */
 PgStatus pg_check_fusion(double beta_io, double beta_pw, PgFusion fusion);
 
+/* pg_fuse's value for checked arguments (pg_fuse.c), without the checks: pg_step calls it after
+ * pg_config_validate and the laws, which give what it requires. */
+/*@ requires args: pg_fusion_ok(beta_io, beta_pw, fusion) && pg_unit(gamma_io) && pg_unit(gamma_pw);
+    exits never: \false;
+    assigns \nothing;
+    ensures range: pg_unit(\result);
+    ensures io_removed: pg_is_zero(beta_io) ==> pg_same(\result, gamma_pw);
+    ensures pw_removed: pg_is_zero(beta_pw) ==> pg_same(\result, gamma_io);
+    ensures max_io: (fusion == PG_FUSION_MAX && \lt_double((double)0.0, beta_io)) ==>
+                    \le_double(gamma_io, \result);
+    ensures max_pw: (fusion == PG_FUSION_MAX && \lt_double((double)0.0, beta_pw)) ==>
+                    \le_double(gamma_pw, \result);
+ */
+double pg_fuse_checked(double gamma_io, double gamma_pw, double beta_io, double beta_pw,
+                       PgFusion fusion);
+
 /* PG_OK or PG_ERR_CFG_RSZ. */
 /*@ assigns \nothing;
     exits never: \false;

@@ -104,14 +104,20 @@ typedef struct {
 
 
 /* What the scan keeps true of its state (WP, proofs/README.md). pg_ready: the configuration and
- * input pg_step_ready accepted. pg_pair_at: and (r, h) a pair of it. pg_ex_ok: the extremes'
+ * input pg_step_ready accepted. pg_pair_at: and (r, h) a pair of it. pg_window_at: and r a
+ * windowed robot point of it, n its keypoint count. pg_ex_ok: the extremes'
  * gammas are gammas, the SSM's robot point is one (or -1), and a nearest keypoint is a keypoint
  * (or 0). pg_ps_ok: the same of one robot point's scan, and a shared-constants distance that was
- * set within range. */
+ * set within range. pg_capped: an orb ratio at its cap (what a contact gives, pg_orb_ratio).
+ * pg_sq_dist: n2, the squared distance the scan computed for (r, h), is 0 where the logic's
+ * squared distance of the pair is 0 (the premise of the contact clauses). */
 /*@ predicate pg_ready(PgConfig *c, PgInput *in) = pg_valid_config(c) && pg_input_ok(c, in);
     predicate pg_pair_at(PgConfig *c, PgInput *in, integer r, integer h) =
       pg_ready(c, in) && 0 <= r < in->n_robot && r < PG_MAX_ROBOT_POINTS &&
       0 <= h < in->n_human && h < PG_MAX_KEYPOINTS;
+    predicate pg_window_at(PgConfig *c, PgInput *in, integer r, integer n) =
+      pg_ready(c, in) && 0 <= r < in->n_window_points && r < PG_MAX_ROBOT_POINTS &&
+      n == in->n_human && n <= PG_MAX_KEYPOINTS;
     predicate pg_ex_ok(PgExtremes ex, integer n_robot, integer n) =
       pg_unit(ex.gamma_ssm) && pg_unit(ex.gamma_rsz) && -1 <= ex.ssm_robot < n_robot &&
       (ex.near == 0 || ex.near < n) && \le_double(ex.orb_ratio, (double)PG_ORB_RATIO_MAX);
@@ -386,8 +392,11 @@ static PgOrbBest pair_orb(const PgConfig* cfg, const PgInput* in, uint32_t r, ui
 }
 
 /* Every law on the pair (pt.r, h) that may change an extreme (p = xh - x, n2 = |p|^2, fast the
- * keypoint's fast flag, orb_reach the scan's); ps.changed says whether an extreme that a
- * threshold depends on changed. */
+ * keypoint's fast flag, reach and orb_reach the scan's thresholds: point_reach renews them after
+ * every pair that changes an extreme they depend on, so reach is the largest of the minimum
+ * distance, the zone radius while no pair is inside, and d_common for a moving point; a fast
+ * keypoint of a moving point, for which d_common does not count, is evaluated whatever the
+ * reach); ps.changed says whether such an extreme changed. */
 /*@ requires valid: \valid_read(cfg) && \valid_read(in);
     requires pair: pg_pair_at(cfg, in, pt.r, h);
     requires dist: pg_sq_dist(in, pt.r, h, n2);
@@ -400,24 +409,17 @@ static PgOrbBest pair_orb(const PgConfig* cfg, const PgInput* in, uint32_t r, ui
                       \le_double((double)1.0e-6, orb_reach)) ==> pg_capped(\result.orb_ratio);
  */
 static PgPointScan pair_detail(const PgConfig* cfg, const PgInput* in, PgPoint pt, uint32_t h,
-                               uint32_t fast, double orb_reach, PgOffset p, double n2,
-                               PgPointScan ps)
+                               uint32_t fast, double reach, double orb_reach, PgOffset p,
+                               double n2, PgPointScan ps)
 {
     PgPointScan s = ps;
     const double m = keypoint_margin(cfg, in, h);
     int ssm_exact = 0;
-    double reach = s.min_distance;
     s.changed = 0;
     if ((pt.speed > 0.0) && (fast == 1u)) {
         ssm_exact = 1;
     }
     /* the distance is needed where it may set the minimum, enter the zone or the SSM */
-    if (s.pair_rsz.robot < 0) {
-        reach = pg_max(reach, cfg->rsz_radius);
-    }
-    if ((pt.speed > 0.0) && (fast == 0u)) {
-        reach = pg_max(reach, s.d_common);
-    }
     if ((ssm_exact != 0) || (maybe_closer(n2, m, pg_max(reach, orb_reach)) != 0)) {
         /* impulse orb: the blends are monotone, keep the largest ratio, blend once later */
         PgOrbBest ob;
@@ -577,7 +579,7 @@ static PgExtremes scan_point(const PgConfig* cfg, const PgInput* in, PgKeypoints
         p.c[2] = xh[2] - x[2];
         n2 = (p.c[0] * p.c[0]) + (p.c[1] * p.c[1]) + (p.c[2] * p.c[2]);
         if ((!(n2 > th.far2)) || ((own != 0u) && (kp.fast[h] != 0u))) {
-            ps = pair_detail(cfg, in, pt, h, kp.fast[h], th.orb_reach, p, n2, ps);
+            ps = pair_detail(cfg, in, pt, h, kp.fast[h], th.reach, th.orb_reach, p, n2, ps);
             if (ps.changed != 0) {
                 th = point_reach(cfg, kp.margin_max, pt, ps, th);
             }
@@ -681,6 +683,11 @@ static PgPair ssm_pair(const PgConfig* cfg, const PgInput* in, PgKeypoints kp, P
 /* Fewer keypoints than this leave a seed nothing to skip that would pay for it. */
 #define PG_SEED_MIN_KEYPOINTS 8u
 
+/* With fewer keypoints than this the bounding box and the gap tests cost more than the sums
+ * they could skip (make bench-instr: 4 to 7 % fewer instructions per tick for 1 to 3 keypoints,
+ * about even for 4, more for 5 and above, whatever the window's length). */
+#define PG_BOX_MIN_KEYPOINTS 4u
+
 /* The largest window proximity so far, and its pair. */
 typedef struct {
     double psi;
@@ -714,11 +721,10 @@ static double window_psi_at(const PgConfig* cfg, const PgInput* in, uint32_t r, 
  * the psi it is tested against), so a skipped keypoint's psi is below one that some keypoint
  * has: it is neither the largest nor tied with it, and the scan in order keeps the largest psi
  * and the first keypoint with it, as evaluating every keypoint would. The seed never skips
- * itself, and its psi is used again at its turn. */
+ * itself, and its psi is used again at its turn. For PG_BOX_MIN_KEYPOINTS keypoints or more
+ * (window_all for fewer: both give the same psi and pair, bit for bit). */
 /*@ requires valid: \valid_read(cfg) && \valid_read(in);
-    requires ready: pg_ready(cfg, in);
-    requires index: r < in->n_window_points && r < PG_MAX_ROBOT_POINTS;
-    requires keypoints: n == in->n_human && n <= PG_MAX_KEYPOINTS;
+    requires window: pg_window_at(cfg, in, r, n);
     requires near: near == 0 || near < in->n_human;
     exits never: \false;
     assigns errno;
@@ -815,7 +821,34 @@ static PgPsiBest scan_window(const PgConfig* cfg, const PgInput* in, uint32_t r,
     return e;
 }
 
-/* The fused gamma (pg_fuse's output is the only memory its caller's scan writes, here its own). */
+/* Weighted proximity over all keypoints for the window of robot point r, every keypoint
+ * evaluated in order (the largest psi and the first keypoint with it). */
+/*@ requires valid: \valid_read(cfg) && \valid_read(in);
+    requires window: pg_window_at(cfg, in, r, n);
+    exits never: \false;
+    assigns errno;
+ */
+static PgPsiBest window_all(const PgConfig* cfg, const PgInput* in, uint32_t r, uint32_t n,
+                            PgPsiBest best)
+{
+    PgPsiBest e = best;
+    uint32_t h;
+    /*@ loop invariant idx: 0 <= h <= n;
+        loop assigns h, e, errno;
+        loop variant n - h;
+     */
+    for (h = 0u; h < n; ++h) {
+        const double psi = window_psi_at(cfg, in, r, h, keypoint_margin(cfg, in, h));
+        if (psi > e.psi) {
+            e.psi = psi;
+            e.pair = pair_make(r, h);
+        }
+    }
+    return e;
+}
+
+/* The fused gamma (pg_fuse_checked: the configuration was validated, the laws' gammas are in
+ * [0, 1]); a function of its own so that step_laws' proof sees only the range. */
 /*@ requires args: pg_fusion_ok(beta_io, beta_pw, fusion) && pg_unit(gamma_io) && pg_unit(gamma_pw);
     exits never: \false;
     assigns \nothing;
@@ -824,9 +857,7 @@ static PgPsiBest scan_window(const PgConfig* cfg, const PgInput* in, uint32_t r,
 static double fuse_gammas(double gamma_io, double gamma_pw, double beta_io, double beta_pw,
                           PgFusion fusion)
 {
-    double fused = 1.0;
-    (void)pg_fuse(gamma_io, gamma_pw, beta_io, beta_pw, fusion, &fused);
-    return fused;
+    return pg_fuse_checked(gamma_io, gamma_pw, beta_io, beta_pw, fusion);
 }
 
 /* The final guard: anything outside [0, 1] (or NaN) brakes fully. */
@@ -1000,7 +1031,11 @@ static void step_laws(const PgConfig* cfg, const PgInput* in, PgOutput* out)
         PgPsiBest best;
         best.psi = ex.psi;
         best.pair = ex.pair_pw;
-        best = scan_window(cfg, in, r, kp.n, alpha_sum, near[r], best);
+        if (kp.n < PG_BOX_MIN_KEYPOINTS) {
+            best = window_all(cfg, in, r, kp.n, best);
+        } else {
+            best = scan_window(cfg, in, r, kp.n, alpha_sum, near[r], best);
+        }
         ex.psi = best.psi;
         ex.pair_pw = best.pair;
     }
