@@ -123,8 +123,9 @@ def _cfg_dict(cfg: ref.Config) -> dict[str, Any]:
 
 
 def _unit(rng: np.random.Generator) -> np.ndarray:
+    # the norm in a fixed order (not BLAS, whose kernel and so its last bit depend on the CPU)
     v = rng.normal(size=3)
-    return v / np.linalg.norm(v)
+    return v / ref._norm(v)
 
 
 # =============================================================================================
@@ -192,7 +193,8 @@ def orb_cases(rng: np.random.Generator) -> list[Case]:
         orb_case("orb_shaped_large_u", z, [100.0, 0, 0], [1e-3, 0, 0], 0.0, 0.5, 1.5),
     ]
     # shaped orb along a ray: the fixed point over the whole blend range
-    for i, dist in enumerate(np.geomspace(0.02, 3.0, 12)):
+    # geometric from 0.02 to 3 m (libm's pow: numpy's power is SIMD code on some CPUs)
+    for i, dist in enumerate(0.02 * math.pow(150.0, k / 11.0) for k in range(12)):
         cases.append(orb_case(f"orb_ray_{i:02d}", z, [0.3, 0, 0], [float(dist), 0.01, 0], 0.0,
                               0.5, 1.5))
     # bad arguments: parameters first, then any NaN/Inf before any range fault
@@ -278,7 +280,7 @@ def window_cases(rng: np.random.Generator) -> list[Case]:
         window_case("win_two_samples", ring([0.1, 0.2]), xh, 0.0, [1.0, 1.0], 0.05, 0.15),
         window_case("win_max_samples", xh + rng.uniform(-0.3, 0.3, (ref.MAX_SAMPLES, 3)), xh,
                     0.01, rng.uniform(0, 2, ref.MAX_SAMPLES), 0.05, 0.15),
-        window_case("win_paper_exp2a", [[-0.04 + 0.35 * np.cos(2 * np.pi * (0.4 + i * 0.015))
+        window_case("win_paper_exp2a", [[-0.04 + 0.35 * math.cos(2 * math.pi * (0.4 + i * 0.015))
                                          - 0.35, 0, 0] for i in range(4)],
                     [-0.66, 0.0, 0.0], 0.0, [4.0, 3.0, 2.0, 1.0], 0.05, 0.15),
         window_case("win_huge_coordinates", ring([0.5] * 4) * 0 + [[99.0, 99.0, 99.0]], xh,
@@ -374,7 +376,7 @@ def ssm_cases(rng: np.random.Generator) -> list[Case]:
                                "human_speed": float(vh)},
                      "expect": {"gamma": g, "status": st}}
         if st == "PG_OK":
-            d = float(np.linalg.norm(np.subtract(x, xh))) - margin
+            d = float(ref._norm(np.subtract(x, xh))) - margin
             out["expect"]["distance"] = d
             out["expect"]["speed_limit"] = _f(ref.ssm_speed_limit(
                 d, vh, cfg.ssm_reaction_time, cfg.ssm_deceleration, cfg.ssm_intrusion,

@@ -95,6 +95,16 @@ def _arr(x: Any) -> np.ndarray:
     return np.asarray(x, dtype=np.float64)
 
 
+_LIBM_COS = np.frompyfunc(math.cos, 1, 1)
+
+
+def _cos(x: Any) -> np.ndarray:
+    """cos of every element by the C library's cos (the one the kernel calls), not numpy's: numpy
+    dispatches float64 cos to SIMD code on CPUs with AVX-512, whose last bit differs from libm's,
+    and the golden vectors must regenerate bit for bit on any x86-64 machine."""
+    return np.asarray(_LIBM_COS(x), dtype=np.float64)
+
+
 def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Dot product over the last axis, summed x + y + z in that order."""
     return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
@@ -139,7 +149,7 @@ def orb_blend(u: Any, kappa_in: float, kappa_out: float) -> np.ndarray:
     u = _arr(u)
     lo, hi = 0.5 / kappa_out, 0.5 / kappa_in
     if hi > lo:
-        mid = 0.5 * (1.0 - np.cos(np.pi * (u - lo) / (hi - lo)))
+        mid = 0.5 * (1.0 - _cos(np.pi * (u - lo) / (hi - lo)))
     else:
         mid = np.zeros_like(u)
     return np.where(u >= hi, 1.0, np.where(u < lo, 0.0, mid))
@@ -152,7 +162,7 @@ def orb_blend_printed(u: Any, kappa_in: float, kappa_out: float) -> np.ndarray:
     lo, hi = 0.5 / kappa_out, 0.5 / kappa_in
     den = 1.0 / kappa_in - 1.0 / kappa_out
     with np.errstate(divide="ignore", invalid="ignore"):
-        mid = 0.5 * (1.0 - np.cos(np.pi * (0.5 * u - 1.0 / kappa_out) / den))
+        mid = 0.5 * (1.0 - _cos(np.pi * (0.5 * u - 1.0 / kappa_out) / den))
     return np.where(u >= hi, 1.0, np.where(u < lo, 0.0, mid))
 
 
@@ -214,7 +224,7 @@ def window_blend(psi: Any, psi_in: float, psi_out: float) -> np.ndarray:
     psi_out <= psi < psi_in, 0 below psi_out (psi_in == psi_out is a step)."""
     psi = _arr(psi)
     if psi_in > psi_out:
-        mid = 0.5 * (1.0 + np.cos(np.pi * (psi_in - psi) / (psi_in - psi_out)))
+        mid = 0.5 * (1.0 + _cos(np.pi * (psi_in - psi) / (psi_in - psi_out)))
     else:
         mid = np.zeros_like(psi)
     return np.where(psi >= psi_in, 1.0, np.where(psi < psi_out, 0.0, mid))
