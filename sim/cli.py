@@ -56,12 +56,18 @@ def cmd_replay(a: argparse.Namespace) -> int:
     from sim import corpus
     files = [Path(f) for f in a.files] or corpus.files()
     bad = 0
+    close = 0
+    mark = {"exact": "ok  ", "close": "ok~ ", "differs": "DIFF"}
     for f in files:
-        ok, want, got = corpus.replay(f)
-        bad += not ok
-        print(f"{'ok  ' if ok else 'DIFF'} {f.name}: violations {got['violations']} "
-              f"(recorded {want['violations']}), worst {got['worst_onset_speed']:.3f} m/s")
-    print(f"{len(files) - bad} passed, {bad} failed")
+        _, want, got = corpus.replay(f)
+        m = corpus.match(want, got)
+        bad += m == "differs"
+        close += m == "close"
+        print(f"{mark[m]} {f.name}: violations {got['violations']} "
+              f"(recorded {want['violations']}), worst {got['worst_onset_speed']:.6f} m/s "
+              f"(recorded {want['worst_onset_speed']:.6f})")
+    print(f"{len(files) - bad} passed ({close} of them not bit for bit: ok~, counts equal and "
+          f"values within {corpus.PORTABLE_REL:g} relative, as on another CPU), {bad} failed")
     return 1 if bad else 0
 
 

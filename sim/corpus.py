@@ -50,10 +50,25 @@ def same(a: Any, b: Any, rel: float = 1e-9) -> bool:
     return a == b
 
 
+# On a CPU other than the recording's, numpy's SIMD functions and OpenBLAS's kernels can differ in
+# the last bit, and a contact amplifies that (seen: 2 of 212 cases, worst speeds 2e-6 and 4e-3
+# apart, counts equal): counts must then match exactly, speeds and distances within this.
+PORTABLE_REL = 1e-2
+
+
+def match(want: dict[str, Any], got: dict[str, Any]) -> str:
+    """'exact' (every value within 1e-9), 'close' (counts equal, floats within PORTABLE_REL) or
+    'differs'."""
+    if all(same(want[k], got[k]) for k in OUTCOME_KEYS):
+        return "exact"
+    if all(same(want[k], got[k], rel=PORTABLE_REL) for k in OUTCOME_KEYS):
+        return "close"
+    return "differs"
+
+
 def replay(path: Path) -> tuple[bool, dict[str, Any], dict[str, Any]]:
-    """(outcome reproduced, recorded, replayed)."""
+    """(outcome reproduced, exactly or within PORTABLE_REL, recorded, replayed)."""
     doc = load(path)
     got = outcome(scenarios.run(doc["scenario"], doc["law"])["metrics"])
     want = doc["outcome"]
-    ok = all(same(want[k], got[k]) for k in OUTCOME_KEYS)
-    return ok, want, got
+    return match(want, got) != "differs", want, got

@@ -37,10 +37,18 @@ def test_corpus_case_replays():
     assert ok, (want, got)
 
 
+def test_replay_tolerates_last_bits_not_counts():
+    want = {k: 1.0 for k in corpus.OUTCOME_KEYS} | {"violations": 2, "contacts": 3}
+    assert corpus.match(want, dict(want)) == "exact"
+    assert corpus.match(want, want | {"worst_onset_speed": 1.004}) == "close"
+    assert corpus.match(want, want | {"worst_onset_speed": 1.05}) == "differs"
+    assert corpus.match(want, want | {"violations": 3}) == "differs"
+
+
 def test_replay_detects_a_changed_outcome(tmp_path):
     f = min(corpus.files(), key=lambda p: corpus.load(p)["scenario"]["duration"])
     doc = corpus.load(f)
-    doc["outcome"]["worst_onset_speed"] += 0.01
+    doc["outcome"]["worst_onset_speed"] *= 1.05
     g = tmp_path / f.name
     g.write_text(json.dumps(doc))
     ok, _, _ = corpus.replay(g)
