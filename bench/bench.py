@@ -71,6 +71,14 @@ def scenario(nr: int, nh: int, n: int, nw: int, seed: int) -> dict[str, np.ndarr
             "human_pos": human, "human_radius": radius, "human_age": age}
 
 
+def default_cases() -> list[dict[str, Any]]:
+    """The benchmark's cases: every size with the window on one robot point (W = 1), then the
+    sizes with more than one robot point windowed on all of them (W = R)."""
+    one = [scenario(nr, nh, n, 1, SEED) for nr, nh, n in SIZES]
+    every = [scenario(nr, nh, n, nr, SEED) for nr, nh, n in SIZES if nr > 1]
+    return one + every
+
+
 def write_cases(path: Path, cases: list[dict[str, Any]]) -> None:
     lines = []
     for c in cases:
@@ -424,9 +432,8 @@ def main() -> int:
     out.mkdir(parents=True, exist_ok=True)
     lib = Path(a.lib) if a.lib else build / "lib" / "libphaseguard.a"
 
-    one = [scenario(nr, nh, n, 1, SEED) for nr, nh, n in SIZES]
-    every = [scenario(nr, nh, n, nr, SEED) for nr, nh, n in SIZES if nr > 1]
-    cases = one + every
+    cases = default_cases()
+    one = [c for c in cases if c["W"] == 1]
     scen = out / "cases.txt"
     write_cases(scen, cases)
     casadi, casadi_note = casadi_sources(cases, build / "bench" / "casadi", a.cc,

@@ -23,7 +23,7 @@ import tarfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench import ROOT, SEED, SIZES, c_flags, scenario, write_cases  # noqa: E402
+from bench import ROOT, c_flags, default_cases, write_cases  # noqa: E402
 
 
 def build_lib(src: Path, build: Path, cc: str, opt: str) -> Path:
@@ -86,9 +86,7 @@ def main() -> int:
     work = Path(a.build) / "instr"
     out = Path(a.out) / "bench"
     out.mkdir(parents=True, exist_ok=True)
-    one = [scenario(nr, nh, n, 1, SEED) for nr, nh, n in SIZES]
-    every = [scenario(nr, nh, n, nr, SEED) for nr, nh, n in SIZES if nr > 1]
-    cases = one + every
+    cases = default_cases()
     scen = work / "cases.txt"
     work.mkdir(parents=True, exist_ok=True)
     write_cases(scen, cases)

@@ -59,7 +59,7 @@ def cmd_replay(a: argparse.Namespace) -> int:
     close = 0
     mark = {"exact": "ok  ", "close": "ok~ ", "differs": "DIFF"}
     for f in files:
-        _, want, got = corpus.replay(f)
+        want, got = corpus.rerun(f)
         m = corpus.match(want, got)
         bad += m == "differs"
         close += m == "close"

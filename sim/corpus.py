@@ -66,9 +66,13 @@ def match(want: dict[str, Any], got: dict[str, Any]) -> str:
     return "differs"
 
 
-def replay(path: Path) -> tuple[bool, dict[str, Any], dict[str, Any]]:
-    """(outcome reproduced, exactly or within PORTABLE_REL, recorded, replayed)."""
+def rerun(path: Path) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(recorded outcome, replayed outcome) of a corpus file."""
     doc = load(path)
-    got = outcome(scenarios.run(doc["scenario"], doc["law"])["metrics"])
-    want = doc["outcome"]
+    return doc["outcome"], outcome(scenarios.run(doc["scenario"], doc["law"])["metrics"])
+
+
+def replay(path: Path) -> tuple[bool, dict[str, Any], dict[str, Any]]:
+    """(outcome reproduced, bit for bit or within PORTABLE_REL; recorded; replayed)."""
+    want, got = rerun(path)
     return match(want, got) != "differs", want, got

@@ -48,7 +48,7 @@ def test_replay_tolerates_last_bits_not_counts():
 def test_replay_detects_a_changed_outcome(tmp_path):
     f = min(corpus.files(), key=lambda p: corpus.load(p)["scenario"]["duration"])
     doc = corpus.load(f)
-    doc["outcome"]["worst_onset_speed"] *= 1.05
+    doc["outcome"]["worst_onset_speed"] += 0.01
     g = tmp_path / f.name
     g.write_text(json.dumps(doc))
     ok, _, _ = corpus.replay(g)
