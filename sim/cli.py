@@ -57,17 +57,26 @@ def cmd_replay(a: argparse.Namespace) -> int:
     files = [Path(f) for f in a.files] or corpus.files()
     bad = 0
     close = 0
+    strict = 0
+    stamped = 0
     mark = {"exact": "ok  ", "close": "ok~ ", "differs": "DIFF"}
     for f in files:
-        want, got = corpus.rerun(f)
-        m = corpus.match(want, got)
+        want, got, here = corpus.rerun(f)
+        m = corpus.match(want, got, here)
         bad += m == "differs"
         close += m == "close"
+        strict += here
+        if a.stamp and m == "exact" and not here:
+            corpus.stamp(f)
+            stamped += 1
         print(f"{mark[m]} {f.name}: violations {got['violations']} "
               f"(recorded {want['violations']}), worst {got['worst_onset_speed']:.6f} m/s "
-              f"(recorded {want['worst_onset_speed']:.6f})")
-    print(f"{len(files) - bad} passed ({close} of them not bit for bit: ok~, counts equal and "
-          f"values within {corpus.PORTABLE_REL:g} relative, as on another CPU), {bad} failed")
+              f"(recorded {want['worst_onset_speed']:.6f})"
+              f"{'' if here else ', recorded on another fingerprint'}")
+    print(f"{len(files) - bad} passed, {bad} failed; {strict} recorded with this machine's "
+          f"fingerprint (must replay bit for bit), {close} passed within "
+          f"{corpus.PORTABLE_REL:g} relative (ok~: counts equal, recorded on another CPU or "
+          f"without a fingerprint){f'; {stamped} stamped with this one' if a.stamp else ''}")
     return 1 if bad else 0
 
 
@@ -121,6 +130,9 @@ def main(argv: list[str] | None = None) -> int:
     h.set_defaults(fn=cmd_hypothesis)
     r = sub.add_parser("replay", help="replay corpus files (default: all of sim/corpus)")
     r.add_argument("files", nargs="*")
+    r.add_argument("--stamp", action="store_true",
+                   help="record this machine's fingerprint in every file that replayed bit for "
+                        "bit here and had none (from then on it must replay exactly here)")
     r.set_defaults(fn=cmd_replay)
     b = sub.add_parser("bench", help="simulated seconds per wall second vs bare mj_step")
     b.add_argument("--seconds", type=float, default=10.0)

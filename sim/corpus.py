@@ -1,6 +1,8 @@
 """The corpus of failing cases: one replayable JSON file per (scenario, law) whose run had a
 violation (a robot-induced contact faster than v_safe). Replaying a file reruns the scenario
-under its law and compares the outcome with the recorded one."""
+under its law and compares the outcome with the recorded one: bit for bit where the file's
+floating-point fingerprint (sim/cpu_fingerprint.py) is this machine's, within PORTABLE_REL where
+it is another's or the file has none."""
 
 from __future__ import annotations
 
@@ -9,7 +11,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from sim import scenarios
+from sim import cpu_fingerprint, scenarios
 
 KIND = "phaseguard-sim-case"
 DEFAULT_DIR = Path(__file__).resolve().parent / "corpus"
@@ -28,7 +30,7 @@ def write(directory: Path, scenario: dict[str, Any], law: str, metrics: dict[str
     sid = scenarios.scenario_id(scenario)
     path = directory / f"{law}-seed{scenario['seed']}-{sid[:8]}.json"
     doc = {"kind": KIND, "version": 1, "source": source, "law": law, "scenario": scenario,
-           "outcome": outcome(metrics)}
+           "outcome": outcome(metrics), "fingerprint": cpu_fingerprint.current()}
     path.write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")
     return path
 
@@ -56,23 +58,38 @@ def same(a: Any, b: Any, rel: float = 1e-9) -> bool:
 PORTABLE_REL = 1e-2
 
 
-def match(want: dict[str, Any], got: dict[str, Any]) -> str:
-    """'exact' (every value within 1e-9), 'close' (counts equal, floats within PORTABLE_REL) or
-    'differs'."""
+def match(want: dict[str, Any], got: dict[str, Any], same_cpu: bool = False) -> str:
+    """'exact' (every value within 1e-9), 'close' (counts equal, floats within PORTABLE_REL: a
+    pass only when the recording's fingerprint is not this machine's) or 'differs'."""
     if all(same(want[k], got[k]) for k in OUTCOME_KEYS):
         return "exact"
-    if all(same(want[k], got[k], rel=PORTABLE_REL) for k in OUTCOME_KEYS):
+    if not same_cpu and all(same(want[k], got[k], rel=PORTABLE_REL) for k in OUTCOME_KEYS):
         return "close"
     return "differs"
 
 
-def rerun(path: Path) -> tuple[dict[str, Any], dict[str, Any]]:
-    """(recorded outcome, replayed outcome) of a corpus file."""
+def same_cpu(doc: dict[str, Any]) -> bool:
+    """True when the file was recorded (or stamped) with this machine's fingerprint."""
+    return doc.get("fingerprint") == cpu_fingerprint.current()
+
+
+def rerun(path: Path) -> tuple[dict[str, Any], dict[str, Any], bool]:
+    """(recorded outcome, replayed outcome, recorded with this machine's fingerprint)."""
     doc = load(path)
-    return doc["outcome"], outcome(scenarios.run(doc["scenario"], doc["law"])["metrics"])
+    got = outcome(scenarios.run(doc["scenario"], doc["law"])["metrics"])
+    return doc["outcome"], got, same_cpu(doc)
 
 
 def replay(path: Path) -> tuple[bool, dict[str, Any], dict[str, Any]]:
-    """(outcome reproduced, bit for bit or within PORTABLE_REL; recorded; replayed)."""
-    want, got = rerun(path)
-    return match(want, got) != "differs", want, got
+    """(outcome reproduced: bit for bit on the recording's fingerprint, else within
+    PORTABLE_REL; recorded; replayed)."""
+    want, got, here = rerun(path)
+    return match(want, got, here) != "differs", want, got
+
+
+def stamp(path: Path) -> None:
+    """Records this machine's fingerprint in the file (only after it replayed bit for bit here:
+    from then on a replay here must be exact)."""
+    doc = load(path)
+    doc["fingerprint"] = cpu_fingerprint.current()
+    Path(path).write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")

@@ -144,7 +144,9 @@ def fuzz(ctx: Context) -> Step:
 def fuzz_corpus(ctx: Context) -> Step:
     return Step("fuzz-corpus", [ctx.python, "-m", "sim", "replay"],
                 ctx.settings["fuzz"]["timeout_s"],
-                note="replays the corpus of failing cases in sim/corpus")
+                note="replays the corpus of failing cases in sim/corpus: bit for bit where a "
+                     "file records this machine's floating-point fingerprint "
+                     "(sim/cpu_fingerprint.py), counts equal and values within 1 % elsewhere")
 
 
 def bench(ctx: Context) -> Step:

@@ -5,7 +5,7 @@ import json
 
 import pytest
 
-from sim import campaign, corpus
+from sim import campaign, corpus, cpu_fingerprint
 
 LAWS = ["fused_max", "rsz"]
 
@@ -22,6 +22,8 @@ def test_resume_and_dask_matches_local(tmp_path):
                      corpus_dir=tmp_path / "c")
     assert len(campaign.read_rows(a)) == 2 * len(LAWS)       # the first case was not rerun
     assert s["laws"]["rsz"]["cases"] == 2
+    for f in corpus.files(tmp_path / "c"):
+        assert corpus.load(f)["fingerprint"] == cpu_fingerprint.current()
     b = tmp_path / "b.jsonl"
     campaign.run(b, seed=3, cases=2, laws=LAWS, backend="dask", jobs=2, duration=(1.0, 1.0),
                  progress=False, corpus_dir=tmp_path / "c2")
@@ -43,6 +45,39 @@ def test_replay_tolerates_last_bits_not_counts():
     assert corpus.match(want, want | {"worst_onset_speed": 1.004}) == "close"
     assert corpus.match(want, want | {"worst_onset_speed": 1.05}) == "differs"
     assert corpus.match(want, want | {"violations": 3}) == "differs"
+    # recorded with this machine's fingerprint: nothing but bit for bit passes
+    assert corpus.match(want, dict(want), same_cpu=True) == "exact"
+    assert corpus.match(want, want | {"worst_onset_speed": 1.004}, same_cpu=True) == "differs"
+
+
+def test_replay_is_exact_on_the_recording_fingerprint(tmp_path):
+    f = min(corpus.files(), key=lambda p: corpus.load(p)["scenario"]["duration"])
+    doc = corpus.load(f)
+    doc.pop("fingerprint", None)
+    doc["outcome"]["worst_onset_speed"] *= 1.004  # within PORTABLE_REL
+    g = tmp_path / f.name
+    g.write_text(json.dumps(doc))
+    ok, _, _ = corpus.replay(g)
+    assert ok                                     # no fingerprint: tolerated as another CPU's
+    corpus.stamp(g)
+    assert corpus.load(g)["fingerprint"] == cpu_fingerprint.current()
+    ok, _, _ = corpus.replay(g)
+    assert not ok                                 # this machine's: must be bit for bit
+
+
+def test_fingerprint_sees_numpy_dispatch_and_openblas_kernel():
+    import subprocess
+    import sys
+    code = "import json; from sim import cpu_fingerprint as c; print(json.dumps(c.current()))"
+    env = {**__import__("os").environ, "NPY_DISABLE_CPU_FEATURES": "X86_V3 X86_V4 AVX512_ICL "
+           "AVX512_SPR", "OPENBLAS_CORETYPE": "Prescott"}
+    here = cpu_fingerprint.current()
+    there = json.loads(subprocess.run([sys.executable, "-c", code], env=env, check=True,
+                                      capture_output=True, text=True).stdout)
+    assert there["openblas_core"] != here["openblas_core"]  # OpenBLAS names it Katmai
+    if "X86_V3" in here["numpy_dispatch"]:
+        assert "X86_V3" not in there["numpy_dispatch"]
+    assert there != here
 
 
 def test_replay_detects_a_changed_outcome(tmp_path):
