@@ -51,11 +51,15 @@ typedef struct {
                           * whose distance was evaluated, else 0 (the seed of its window) */
 } PgExtremes;
 
-/* Per tick: fast[h] = 1 when keypoint h has a measured speed above ssm_human_speed, which gives
- * it SSM constants of its own (the others share one S_p(v)); every entry is written before any
- * is read (no table indexed by a count: what a reader sees is always initialised). */
+/* Per tick: bit h % 32 of word h / 32 of the fast flags (fast_flag) is 1 when keypoint h has a
+ * measured speed above ssm_human_speed, which gives it SSM constants of its own (the others share
+ * one S_p(v)); every word is written before any is read (no table indexed by a count: what a
+ * reader sees is always initialised). Bits, not bytes: the flags are cleared on every tick, and
+ * gcc cleared 128 bytes of them with a `rep stos`, whose start-up alone was about 9 % of the
+ * smallest benchmark case's tick (make bench-instr cannot see it: one instruction). */
+#define PG_FLAG_WORDS ((PG_MAX_KEYPOINTS + 31u) / 32u)
 typedef struct {
-    uint8_t fast[PG_MAX_KEYPOINTS];
+    uint32_t fast[PG_FLAG_WORDS];
     uint32_t any_fast; /* 1 when some fast flag is set */
     double margin_max; /* largest margin */
     uint32_t n;        /* keypoints prepared (in->n_human, at most PG_MAX_KEYPOINTS): the bound
@@ -199,6 +203,18 @@ static double offset_dot(const double v[3], PgOffset p)
     return (v[0] * p.c[0]) + (v[1] * p.c[1]) + (v[2] * p.c[2]);
 }
 
+/* The bit of keypoint h < PG_MAX_KEYPOINTS in word h / 32 of the fast flags: 1 << (h % 32),
+ * written as a right shift, which cannot overflow (WP's unsigned-overflow guard of the left
+ * shift is not proved on the +nat model). */
+/*@ requires index: h < PG_MAX_KEYPOINTS;
+    exits never: \false;
+    assigns \nothing;
+ */
+static uint32_t flag_bit(uint32_t h)
+{
+    return 0x80000000u >> (31u - (h % 32u));
+}
+
 /* The margins and fast flags of the keypoints. */
 /*@ requires valid: \valid_read(cfg) && \valid_read(in);
     requires ready: pg_ready(cfg, in);
@@ -213,17 +229,29 @@ static PgKeypoints keypoints_prepare(const PgConfig* cfg, const PgInput* in)
     kp.n = (in->n_human <= PG_MAX_KEYPOINTS) ? in->n_human : PG_MAX_KEYPOINTS;
     /*@ loop invariant idx: 0 <= h <= kp.n;
         loop invariant count: kp.n == in->n_human && kp.n <= PG_MAX_KEYPOINTS;
-        loop assigns h, kp.margin_max, kp.fast[0 .. PG_MAX_KEYPOINTS - 1], kp.any_fast, errno;
+        loop assigns h, kp.margin_max, kp.fast[0 .. PG_FLAG_WORDS - 1], kp.any_fast, errno;
         loop variant kp.n - h;
      */
     for (h = 0u; h < kp.n; ++h) {
         kp.margin_max = pg_max(kp.margin_max, keypoint_margin(cfg, in, h));
         if (human_speed(cfg, in, h) > cfg->ssm_human_speed) {
-            kp.fast[h] = 1u;
+            kp.fast[h / 32u] |= flag_bit(h);
             kp.any_fast = 1u;
         }
     }
     return kp;
+}
+
+/* The fast flag of keypoint h < PG_MAX_KEYPOINTS, bit h % 32 of word h / 32 (keypoints_prepare):
+ * 1 or 0. */
+/*@ requires index: h < PG_MAX_KEYPOINTS;
+    exits never: \false;
+    assigns \nothing;
+    ensures bit: \result == 0 || \result == 1;
+ */
+static uint32_t fast_flag(PgKeypoints kp, uint32_t h)
+{
+    return (((kp.fast[h / 32u] >> (h % 32u)) & 1u) != 0u) ? 1u : 0u;
 }
 
 /* |v| (the facts of sqrt stay inside: the callers need none of them) */
@@ -574,12 +602,15 @@ static PgExtremes scan_point(const PgConfig* cfg, const PgInput* in, PgKeypoints
         const double* xh = in->human_pos[h];
         PgOffset p;
         double n2;
+        uint32_t fast;
         p.c[0] = xh[0] - x[0];
         p.c[1] = xh[1] - x[1];
         p.c[2] = xh[2] - x[2];
         n2 = (p.c[0] * p.c[0]) + (p.c[1] * p.c[1]) + (p.c[2] * p.c[2]);
-        if ((!(n2 > th.far2)) || ((own != 0u) && (kp.fast[h] != 0u))) {
-            ps = pair_detail(cfg, in, pt, h, kp.fast[h], th.reach, th.orb_reach, p, n2, ps);
+        /* the flag counts only for a moving point (pair_detail), and is 0 without any_fast */
+        fast = (own != 0u) ? fast_flag(kp, h) : 0u;
+        if ((!(n2 > th.far2)) || (fast != 0u)) {
+            ps = pair_detail(cfg, in, pt, h, fast, th.reach, th.orb_reach, p, n2, ps);
             if (ps.changed != 0) {
                 th = point_reach(cfg, kp.margin_max, pt, ps, th);
             }
@@ -673,7 +704,7 @@ static PgPair ssm_pair(const PgConfig* cfg, const PgInput* in, PgKeypoints kp, P
         loop variant kp.n - h;
      */
     for (h = 0u; (h < kp.n) && (pair.robot < 0); ++h) {
-        if (ssm_pair_hit(cfg, in, r, h, kp.fast[h], reach, speed, ex.gamma_ssm) != 0) {
+        if (ssm_pair_hit(cfg, in, r, h, fast_flag(kp, h), reach, speed, ex.gamma_ssm) != 0) {
             pair = pair_make(r, h);
         }
     }

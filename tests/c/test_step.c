@@ -57,6 +57,18 @@ static void random_tick(PgConfig* cfg, PgInput* in, uint32_t nr, uint32_t nw, ui
     in->phase = pg_phase_make(tc_rng_uniform(0.0, 1.0), tc_rng_uniform(0.0, cfg->omega));
 }
 
+/* The default configuration and one robot point at the origin, windowed, moving along x at
+ * speed, with n_human keypoints at the origin (the caller places them). */
+static void one_point(PgConfig* cfg, PgInput* in, uint32_t n_human, double speed)
+{
+    pg_config_default(cfg);
+    pg_input_clear(in);
+    in->n_robot = 1u;
+    in->n_window_points = 1u;
+    in->n_human = n_human;
+    in->robot_vel[0][0] = speed;
+}
+
 static double speed_of(const PgConfig* cfg, const PgInput* in, uint32_t h)
 {
     const double* u = in->human_vel[h];
@@ -238,12 +250,7 @@ static void capacities_and_guards(void)
     {
         static const PgLaw laws[] = {PG_LAW_FUSED, PG_LAW_SSM, PG_LAW_RSZ, PG_LAW_NONE};
         uint32_t l;
-        pg_config_default(&cfg);
-        pg_input_clear(&g_in);
-        g_in.n_robot = 1u;
-        g_in.n_window_points = 1u;
-        g_in.n_human = 1u;
-        g_in.robot_vel[0][0] = 0.3;
+        one_point(&cfg, &g_in, 1u, 0.3);
         g_in.human_pos[0][0] = 0.25;
         for (l = 0; l < 4u; ++l) {
             cfg.law = laws[l];
@@ -420,6 +427,54 @@ static void skipping_edges(void)
     (void)tc_end();
 }
 
+/* Beyond 32 keypoints the fast flags span several words (pg_step.c, fast_flag): a fast keypoint
+ * of any index keeps its own SSM constants, wherever it sits among the others. */
+static void many_keypoints(void)
+{
+    PgConfig cfg;
+    PgOutput out, out2;
+    PgOutput ref;
+    uint32_t h;
+    const long n = tc_begin_random(73u, 300, "step random, 33 to 128 keypoints: max over pairs");
+    for (tc_state.draw = 0; tc_state.draw < n; ++tc_state.draw) {
+        const uint32_t nr = 1u + tc_rng_below(3u);
+        const uint32_t nh = 33u + tc_rng_below(PG_MAX_KEYPOINTS - 32u);
+        random_tick(&cfg, &g_in, nr, 1u, nh);
+        TC_CHECK(pg_step(&cfg, &g_in, &out) == PG_OK, "status %s", pg_status_str(out.status));
+        check_aggregate(&cfg, &g_in, &out);
+    }
+    (void)tc_end();
+
+    tc_begin("step: one fast keypoint among 40, at index 33 and at index 0");
+    one_point(&cfg, &g_in, 40u, 0.5);
+    for (h = 0u; h < 40u; ++h) {
+        g_in.human_pos[h][0] = 3.0; /* slow and far: the shared constants give no braking */
+        g_in.human_pos[h][1] = 0.05 * (double)h;
+    }
+    g_in.human_pos[33][0] = 1.2;
+    g_in.human_pos[33][1] = 0.0;
+    g_in.human_has_vel[33] = 1u;
+    g_in.human_vel[33][0] = -5.0; /* far above ssm_human_speed: constants of its own */
+    TC_CHECK(pg_step(&cfg, &g_in, &ref) == PG_OK && ref.gamma_ssm > 0.0 &&
+                 ref.pair_ssm.human == 33,
+             "keypoint 33 decides: gamma_ssm %.17g, pair %d", ref.gamma_ssm, ref.pair_ssm.human);
+    check_aggregate(&cfg, &g_in, &ref);
+    g_in2 = g_in;
+    memcpy(g_in2.human_pos[0], g_in.human_pos[33], sizeof g_in.human_pos[0]);
+    memcpy(g_in2.human_pos[33], g_in.human_pos[0], sizeof g_in.human_pos[0]);
+    memcpy(g_in2.human_vel[0], g_in.human_vel[33], sizeof g_in.human_vel[0]);
+    memcpy(g_in2.human_vel[33], g_in.human_vel[0], sizeof g_in.human_vel[0]);
+    g_in2.human_has_vel[0] = 1u;
+    g_in2.human_has_vel[33] = 0u;
+    (void)pg_step(&cfg, &g_in2, &out);
+    TC_CHECK(tc_same(out.gamma_ssm, ref.gamma_ssm) && out.pair_ssm.human == 0,
+             "at index 0: gamma_ssm %.17g, pair %d", out.gamma_ssm, out.pair_ssm.human);
+    g_in.human_has_vel[33] = 0u; /* the same keypoint at the shared speed bound brakes less */
+    (void)pg_step(&cfg, &g_in, &out2);
+    TC_CHECK(out2.gamma_ssm < ref.gamma_ssm, "without its speed: gamma_ssm %.17g", out2.gamma_ssm);
+    (void)tc_end();
+}
+
 int main(int argc, char** argv)
 {
     tc_state.binary = "test_step";
@@ -427,5 +482,6 @@ int main(int argc, char** argv)
     capacities_and_guards();
     skipping_edges();
     random_ticks();
+    many_keypoints();
     return tc_summary();
 }
