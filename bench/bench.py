@@ -18,8 +18,9 @@ analysis/casadi_laws.aggregate_function(R, H, n, cfg) and compiled with the kern
 the same process as pg_step. It computes the laws only, with the configuration folded into
 constants; so two CasADi figures are printed: the laws alone (raw), and the laws between the work
 pg_step does besides them, done with the kernel's own functions in pg_step's order
-(bench/bench_checks.c: the fail-safe output, pg_config_validate, pg_phase_check, pg_input_check,
-then pg_phase_advance_valid), on the same data (like for like). That work alone is printed too.
+(bench/bench_checks.c: pg_step_ready, which judges the configuration, the phase state and the
+input without writing, the fail-safe output only on a fault, then pg_step_advance's limiter and
+status), on the same data (like for like). That work alone is printed too.
 The numpy reference (analysis/reference.step) and the binding run in this Python process.
 
 Every timing is thread CPU time (time spent descheduled on the shared machine is not counted).
@@ -513,8 +514,8 @@ def main() -> int:
           "pg_step / floor; x numpy = analysis.reference.step / pg_step; x CasADi = CasADi "
           "laws alone / pg_step (raw: the CasADi function does no checks and no limiter); "
           "checked ns = the CasADi laws between the work pg_step does besides its laws "
-          "(fail-safe output, pg_config_validate, pg_phase_check, pg_input_check; then "
-          "pg_phase_advance_valid: bench/bench_checks.c), x checked = that / pg_step "
+          "(pg_step_ready's judgement of the configuration, phase state and input; then "
+          "pg_step_advance's limiter: bench/bench_checks.c), x checked = that / pg_step "
           "(like for like); checks ns = that work alone. All ns are the best of 21 batches, "
           "interleaved per case.")
     table("\nwindow on one robot point (n_window_points = W = 1, as the floor formula counts it):",
