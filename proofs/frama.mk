@@ -10,6 +10,8 @@
 #   make proofs-wp-real-blends  the cosine blends on the real-number model (proofs/real/): in
 #                     [0, 1], non-decreasing, Lipschitz; and broken copies not proved
 #                     -> proofs/results/wp_real_blends.json (not float evidence)
+#   make proofs-wp-real-skips   the scan's skip tests sound on the real-number model (orb,
+#                     distance, far2, window box) -> proofs/results/wp_real_skips.json
 #   make proofs-wp-real  the same contracts on the real-number model (rounding ignored: never
 #                     float evidence) -> build/frama (not gated, not in PROOF_TARGETS)
 #
@@ -68,9 +70,10 @@ export PG_EVA_JOBS
 
 # Both are gated: Eva (0 alarms, 2.5 to 5 min on one core) and WP replayed from the committed
 # cache (about 15 min in two sessions): every goal of every function of PG_WP_SOURCES proved.
-PROOF_TARGETS += proofs-eva proofs-wp proofs-wp-real-blends
+PROOF_TARGETS += proofs-eva proofs-wp proofs-wp-real-blends proofs-wp-real-skips
 
-.PHONY: proofs-eva proofs-wp proofs-wp-real proofs-wp-real-blends proofs-frama-clean
+.PHONY: proofs-eva proofs-wp proofs-wp-real proofs-wp-real-blends proofs-wp-real-skips \
+  proofs-frama-clean
 
 proofs-eva:
 	@mkdir -p $(PG_FC_BUILD) proofs/results
@@ -90,16 +93,17 @@ proofs-wp-real:
 	  --result $(PG_FC_BUILD)/wp-real.json --cpp '$(PG_FC_CPP)' --sources $(PG_WP_SOURCES) \
 	  --jobs $(PG_WP_JOBS) --wp-opts '$(PG_WP_COMMON)'
 
-# lemmas only (no C): every goal proved from the cache in seconds; the broken copies run without it
+# the real-number proofs of proofs/real/ (lemmas and lemma functions, never compiled): every goal
+# proved from the cache in seconds; the broken copies run without it
 PG_WP_REAL_OPTS := -wp -wp-prover $(PG_WP_PROVERS) -wp-timeout 10 -wp-par $(PG_WP_PAR) \
   -wp-cache $(PG_WP_CACHE) -wp-cache-dir $(PG_WP_CACHE_DIR)
-proofs-wp-real-blends:
-	@mkdir -p $(PG_FC_BUILD) proofs/results $(PG_WP_CACHE_DIR)
-	@$(PY) proofs/wp/run_wp.py --frama-c $(FRAMAC) --out $(PG_FC_BUILD) --model 'Typed+real' \
-	  --result proofs/results/wp_real_blends.json --cpp '' --sources proofs/real/pg_real_blends.c \
-	  --jobs 1 --wp-opts '$(PG_WP_REAL_OPTS)'
-	@$(PY) proofs/real/check_broken.py --frama-c $(FRAMAC) --source proofs/real/pg_real_blends.c \
-	  --out $(PG_FC_BUILD) --result proofs/results/wp_real_blends.json --wp-opts '$(PG_WP_REAL_OPTS)'
+proofs-wp-real-blends proofs-wp-real-skips: proofs-wp-real-%:
+	@mkdir -p $(PG_FC_BUILD)/real-$* proofs/results $(PG_WP_CACHE_DIR)
+	@$(PY) proofs/wp/run_wp.py --frama-c $(FRAMAC) --out $(PG_FC_BUILD)/real-$* --model 'Typed+real' \
+	  --result proofs/results/wp_real_$*.json --cpp '' --sources proofs/real/pg_real_$*.c \
+	  --jobs 1 --standalone --wp-opts '$(PG_WP_REAL_OPTS)'
+	@$(PY) proofs/real/check_broken.py --frama-c $(FRAMAC) --source proofs/real/pg_real_$*.c \
+	  --out $(PG_FC_BUILD)/real-$* --result proofs/results/wp_real_$*.json --wp-opts '$(PG_WP_REAL_OPTS)'
 
 proofs-frama-clean:
 	rm -rf $(PG_FC_BUILD)

@@ -1,13 +1,14 @@
-"""Checks that WP does NOT prove a lemma of proofs/real/pg_real_blends.c once its law is broken
-on purpose, and records the outcome in the result file of make proofs-wp-real-blends.
+"""Checks that WP does NOT prove a real-number proof of proofs/real/ once it is broken on purpose,
+and records the outcome in the result file of make proofs-wp-real-blends / -skips.
 
-A contradiction among the trusted axioms (PgCos, PgQuot) would make every lemma provable, the
-broken ones included; so would a lemma that holds whatever the law. Each case replaces a piece
-of a logic definition (the blend rising as 1 - cos becomes 1 + cos, falling; the ramp's
-normalised argument loses its offset) and runs WP, without the cache, on the lemma the change
-falsifies first: it must stay unproved (WP assumes every earlier lemma when it proves a later
-one, proved or not, so the run covers the whole file and looks at that lemma). The result
-file's "ok" becomes false otherwise.
+A contradiction among the trusted axioms (PgCos, PgQuot) would make everything provable, the
+broken copies included; so would a statement that holds whatever the law or the test. Each case
+replaces a piece of the file (the blend rising as 1 - cos becomes 1 + cos, falling; the ramp's
+argument loses its offset; the orb's first skip test loses the factor 2 of |p| (|p| - m) >=
+(n2 - m^2) / 2; maybe_closer forgets the margin) and runs WP on the whole copy, without the
+cache: the goals of the lemma or function the change falsifies first must not all be proved
+(WP assumes every earlier lemma and every callee's contract, proved or not, so a later goal
+may still be proved from the broken one). The result file's "ok" becomes false otherwise.
 
 Usage: check_broken.py --frama-c frama-c --source proofs/real/pg_real_blends.c --out build/frama
                        --result proofs/results/wp_real_blends.json --wp-opts '...'
@@ -23,52 +24,50 @@ import subprocess
 import sys
 from pathlib import Path
 
-# (name, text replaced, replacement, lemma that must then stay unproved)
-CASES = [
-    (
-        "blend falling (1 + cos)",
-        "0.5 * (1.0 - cos_pi_t(t))",
-        "0.5 * (1.0 + cos_pi_t(t))",
-        "raw_mono",
-    ),
-    (
-        "ramp argument without its offset",
-        "r_cos_blend(r_quot(x - lo, hi - lo))",
-        "r_cos_blend(r_quot(x, hi - lo))",
-        "ramp_is_blend",
-    ),
-]
+# per source: (name, text replaced, replacement, the goals (name prefix after "typed_real_") of
+# which at least one must then stay unproved)
+CASES = {
+    "pg_real_blends.c": [
+        ("blend falling (1 + cos)", "0.5 * (1.0 - cos_pi_t(t))", "0.5 * (1.0 + cos_pi_t(t))",
+         "lemma_raw_mono"),
+        ("ramp argument without its offset", "r_cos_blend(r_quot(x - lo, hi - lo))",
+         "r_cos_blend(r_quot(x, hi - lo))", "lemma_ramp_is_blend"),
+    ],
+    "pg_real_skips.c": [
+        ("orb sum test without the factor 2",
+         "requires (2.0 + 4.0 * 1.0e-6) * dot <= best * (n2 - m * m);",
+         "requires (1.0 + 4.0 * 1.0e-6) * dot <= best * (n2 - m * m);", "orb_sum_bound_"),
+        ("maybe_closer without the margin", "(t + m >= 1.0e-150 && n2 > ((t + m) * (1.0 + 1.0e-6)) * ((t + m) * (1.0 + 1.0e-6)))",
+         "(t >= 1.0e-150 && n2 > (t * (1.0 + 1.0e-6)) * (t * (1.0 + 1.0e-6)))",
+         "maybe_closer_sound_"),
+    ],
+}
 PROVED_RE = re.compile(r"Proved goals:\s+(\d+)\s*/\s*(\d+)")
 
 
 def run_case(frama_c: str, source: Path, out: Path, wp_opts: list[str], case: tuple) -> dict:
-    name, old, new, lemma = case
+    name, old, new, prefix = case
+    what = prefix.rstrip("_").removeprefix("lemma_")
     text = source.read_text()
     if old not in text:
-        return {
-            "name": f"broken: {name}",
-            "ok": False,
-            "lemma": lemma,
-            "error": f"the text to break ({old!r}) is not in {source}",
-        }
-    broken = out / f"broken-{lemma}.c"
+        return {"name": f"broken: {name}", "ok": False, "falsified": what,
+                "error": f"the text to break ({old!r}) is not in {source}"}
+    broken = out / f"broken-{what}.c"
     broken.write_text(text.replace(old, new))
     cmd = [frama_c, str(broken), "-wp-model", "Typed+real", *wp_opts, "-wp-cache", "none"]
     log = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
     m = PROVED_RE.search(log)
-    goal = re.search(rf"Goal typed_real_lemma_{lemma} : (\w+)", log)
-    # a goal not proved appears as "[Failed] Goal ..." (every prover tried) or with its status
-    failed = re.search(rf"\[(?:Failed|Unknown|Timeout)\] Goal typed_real_lemma_{lemma}\b", log)
-    proved = goal is not None and goal.group(1) == "Valid" and failed is None
-    return {
-        "name": f"broken: {name}",
-        "lemma": lemma,
-        "lemma_proved": proved,
-        "goals_proved": int(m.group(1)) if m else -1,
-        "goals_total": int(m.group(2)) if m else -1,
-        "ok": m is not None and (goal is not None or failed is not None) and not proved,
-        "expect": "lemma not proved",
-    }
+    # every goal of the prefix with its status ("[Failed] Goal ..." lines carry none: not proved)
+    goals: dict[str, str] = {}
+    for g, st in re.findall(rf"Goal (typed_real_{prefix}\w*)(?: : (\w+))?", log):
+        goals[g] = st if goals.get(g, "Valid") == "Valid" else goals[g]
+    all_proved = bool(goals) and all(st == "Valid" for st in goals.values())
+    return {"name": f"broken: {name}", "falsified": what, "goals_of_it": len(goals),
+            "all_proved": all_proved,
+            "goals_proved": int(m.group(1)) if m else -1,
+            "goals_total": int(m.group(2)) if m else -1,
+            "ok": m is not None and bool(goals) and not all_proved,
+            "expect": "some goal of it not proved"}
 
 
 def main(argv: list[str]) -> int:
@@ -93,7 +92,8 @@ def main(argv: list[str]) -> int:
             skip = 1
             continue
         keep.append(o)
-    checks = [run_case(args.frama_c, Path(args.source), out, keep, c) for c in CASES]
+    source = Path(args.source)
+    checks = [run_case(args.frama_c, source, out, keep, c) for c in CASES[source.name]]
     result_path = Path(args.result)
     result = json.loads(result_path.read_text())
     result["items"] = [i for i in result["items"] if not i["name"].startswith("broken: ")] + checks
@@ -101,11 +101,10 @@ def main(argv: list[str]) -> int:
     result["ok"] = bool(result["ok"]) and all(c["ok"] for c in checks)
     result_path.write_text(json.dumps(result, indent=2) + "\n")
     for c in checks:
-        print(
-            f"  {'ok  ' if c['ok'] else 'FAIL'} {c['name']}: {c['lemma']} "
-            f"{'proved' if c.get('lemma_proved') else 'not proved'} (expected: not proved); "
-            f"{c.get('goals_proved', '?')} / {c.get('goals_total', '?')} goals of the copy"
-        )
+        verdict = "all proved" if c.get("all_proved") else "not all proved"
+        print(f"  {'ok  ' if c['ok'] else 'FAIL'} {c['name']}: {c['falsified']} {verdict} "
+              f"(expected: not all proved); {c.get('goals_proved', '?')} / "
+              f"{c.get('goals_total', '?')} goals of the copy")
     return 0 if result["ok"] else 1
 
 

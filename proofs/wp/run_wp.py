@@ -158,6 +158,9 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--cpp", required=True)
     ap.add_argument("--wp-opts", required=True)
     ap.add_argument("--sources", nargs="+", required=True)
+    ap.add_argument("--standalone", action="store_true",
+                    help="the sources are proofs of their own (proofs/real/), not the kernel: do "
+                         "not require every public kernel contract in the run")
     ap.add_argument("--jobs", type=int, default=int(os.environ.get("PG_WP_JOBS", "1")),
                     help="Frama-C sessions at once, each over a shard of the sources")
     args = ap.parse_args(argv)
@@ -240,7 +243,8 @@ def main(argv: list[str]) -> int:
     # public contracts WP never saw (their function is not in the sources): not proved either
     headers = sorted((HERE.parent.parent / "kernel" / "include" / "phaseguard").glob("*.h"))
     not_in_run = [{"function": f, "reason": not_run_reasons.get(f, "no reason recorded: investigate")}
-                  for f in contracted_functions(headers) if functions and f not in functions]
+                  for f in contracted_functions(headers)
+                  if functions and f not in functions and not args.standalone]
     # functions in the sources that the run skips (-wp-skip-fct): their contracts are stated only
     not_in_run += [{"function": f, "skipped": True,
                     "reason": not_run_reasons.get(f, "no reason recorded: investigate")}
