@@ -5,7 +5,8 @@ A contradiction among the trusted axioms (PgCos, PgQuot) would make everything p
 broken copies included; so would a statement that holds whatever the law or the test. Each case
 replaces a piece of the file (the blend rising as 1 - cos becomes 1 + cos, falling; the ramp's
 argument loses its offset; the orb's first skip test loses the factor 2 of |p| (|p| - m) >=
-(n2 - m^2) / 2; maybe_closer forgets the margin) and runs WP on the whole copy, without the
+(n2 - m^2) / 2; maybe_closer forgets the margin; ssm_reach aims below the speed it must
+allow) and runs WP on the whole copy, without the
 cache: the goals of the lemma or function the change falsifies first must not all be proved
 (WP assumes every earlier lemma and every callee's contract, proved or not, so a later goal
 may still be proved from the broken one). The result file's "ok" becomes false otherwise.
@@ -40,6 +41,8 @@ CASES = {
         ("maybe_closer without the margin", "(t + m >= 1.0e-150 && n2 > ((t + m) * (1.0 + 1.0e-6)) * ((t + m) * (1.0 + 1.0e-6)))",
          "(t >= 1.0e-150 && n2 > (t * (1.0 + 1.0e-6)) * (t * (1.0 + 1.0e-6)))",
          "maybe_closer_sound_"),
+        ("ssm_reach below the needed speed", "requires v == speed * (1.0 - best) * (1.0 + 1.0e-6) + e;",
+         "requires v == speed * (1.0 - best) * (1.0 - 1.0e-1) + e;", "ssm_reach_sound_"),
     ],
 }
 PROVED_RE = re.compile(r"Proved goals:\s+(\d+)\s*/\s*(\d+)")

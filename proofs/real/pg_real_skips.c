@@ -32,8 +32,13 @@
  *                      bounding box with g2 (1 - 3e-6) >= (quota + m)^2 has every sample's
  *                      surface distance >= quota; then psi = sum alpha_i / d_i <= S / quota
  *                      (the sum, by a loop over the samples) and, for quota = S (1 + 2e-6) /
- *                      best, psi < best.
- * Not here: ssm_reach (the SSM limit's root of S_p(v) = d) and ssm_pair_reach; and the scan's
+ *                      best, psi < best;
+ *   ssm_reach_sound    ssm_reach: for V = speed (1 - best) (1 + 1e-6) + E (E >= 0) a pair of the
+ *                      shared SSM constants at surface distance d >= S_p(V) (1 + 1e-6) has an SSM
+ *                      limit L(d) >= L(S_p(V)) = V (the root, and L non-decreasing:
+ *                      ssm_at_sp, ssm_monotone), so its gamma_ssm is <= best; ssm_monotone is
+ *                      also why the scan keeps only the smallest such distance (d_common).
+ * Not here: ssm_pair_reach (it only finds which pair to report for gamma_ssm); and the scan's
  * bookkeeping (every evaluated pair enters the extreme, the extremes only grow, a threshold
  * computed for an earlier extreme is only more conservative), which WP proves on doubles only
  * in the parts stated in pg_step.c's contracts. The same run checks that broken copies of the
@@ -354,4 +359,168 @@ static void window_skip_sound(double s, double best, double quota, double psi)
     quot_scaled(s, best);
     /*@ assert strict: best / (1.0 + 2.0 * 1.0e-6) < best; */
     /*@ assert le: s / quota <= best / (1.0 + 2.0 * 1.0e-6); */
+}
+
+/* ---- the SSM: ssm_reach and the smallest distance of the shared constants ------------------- */
+
+/* pg_ssm_speed_limit on reals, with r = sqrt(b^2 + 2 (d - c) / a) given (r >= 0, r^2 = ...):
+ * L(d) = max(d - c > 0 ? a (r - b) : 0, 0), the speed v >= 0 whose protective separation
+ * S_p(v) = v^2 / (2a) + b v + c is d; b = T_r + v_h / a, c = v_h T_r + C + Z_r. */
+/*@ logic real r_ssm_limit(real a, real b, real c, real d, real r) =
+      r_max(d - c > 0.0 ? a * (r - b) : 0.0, 0.0);
+    predicate r_ssm_root(real a, real b, real c, real d, real r) =
+      r >= 0.0 && (d - c > 0.0 ==> r * r == b * b + (2.0 * (d - c)) / a);
+    logic real r_sp(real a, real b, real c, real v) = (v * v) / (2.0 * a) + b * v + c;
+ */
+
+/*@ requires x >= 0.0 && y > 0.0;
+    assigns \nothing;
+    ensures x / y >= 0.0;
+ */
+static void quot_nonneg(double x, double y) {}
+
+/*@ assigns \nothing;
+    ensures x * x >= 0.0;
+ */
+static void sq_nonneg(double x) {}
+
+/*@ requires a > 0.0;
+    assigns \nothing;
+    ensures (v / a) * a == v;
+ */
+static void quot_mul(double v, double a) {}
+
+/*@ requires a > 0.0 && x * a == y * a;
+    assigns \nothing;
+    ensures x == y;
+ */
+static void mul_cancel(double x, double y, double a) {}
+
+/* field identities, from the quotient's definition (the provers do not find them directly) */
+/*@ requires a > 0.0;
+    assigns \nothing;
+    ensures (2.0 * (b * v)) / a == 2.0 * b * (v / a);
+ */
+static void quot_cross(double b, double v, double a)
+{
+    quot_mul(v, a);
+    quot_mul(2.0 * (b * v), a);
+    /*@ assert e: ((2.0 * (b * v)) / a) * a == (2.0 * b * (v / a)) * a; */
+    mul_cancel((2.0 * (b * v)) / a, 2.0 * b * (v / a), a);
+}
+
+/*@ requires a > 0.0;
+    assigns \nothing;
+    ensures (2.0 * ((v * v) / (2.0 * a))) / a == (v / a) * (v / a);
+ */
+static void quot_sq_half(double v, double a)
+{
+    quot_mul(v, a);
+    quot_mul(v * v, 2.0 * a);
+    quot_mul(2.0 * ((v * v) / (2.0 * a)), a);
+    /*@ assert e1: ((2.0 * ((v * v) / (2.0 * a))) / a) * (a * a) ==
+                   (((2.0 * ((v * v) / (2.0 * a))) / a) * a) * a; */
+    /*@ assert e2: (((2.0 * ((v * v) / (2.0 * a))) / a) * a) * a == (2.0 * ((v * v) / (2.0 * a))) * a; */
+    /*@ assert e3: (2.0 * ((v * v) / (2.0 * a))) * a == v * v; */
+    /*@ assert e4: ((v / a) * (v / a)) * (a * a) == ((v / a) * a) * ((v / a) * a); */
+    mul_eq((v / a) * a, (v / a) * a, v, v);
+    /*@ assert e5: ((v / a) * a) * ((v / a) * a) == v * v; */
+    mul_cancel((2.0 * ((v * v) / (2.0 * a))) / a, (v / a) * (v / a), a * a);
+}
+
+/*@ requires a > 0.0 && b >= 0.0 && v >= 0.0;
+    assigns \nothing;
+    ensures b * b + (2.0 * (r_sp(a, b, c, v) - c)) / a == (b + v / a) * (b + v / a);
+ */
+static void sp_square(double a, double b, double c, double v)
+{
+    /*@ assert lin: r_sp(a, b, c, v) - c == (v * v) / (2.0 * a) + b * v; */
+    /*@ assert split: (2.0 * ((v * v) / (2.0 * a) + b * v)) / a ==
+                      (2.0 * ((v * v) / (2.0 * a))) / a + (2.0 * (b * v)) / a; */
+    quot_sq_half(v, a);
+    quot_cross(b, v, a);
+}
+
+/*@ requires x >= 0.0 && y >= 0.0 && x * x == y * y;
+    assigns \nothing;
+    ensures x == y;
+ */
+static void sq_eq(double x, double y)
+{
+    /*@ assert le: x <= y; */
+    /*@ assert ge: y <= x; */
+}
+
+/*@ requires a > 0.0 && b >= 0.0 && v >= 0.0;
+    requires r_ssm_root(a, b, c, r_sp(a, b, c, v), r);
+    assigns \nothing;
+    ensures v > 0.0 ==> r_ssm_limit(a, b, c, r_sp(a, b, c, v), r) == v;
+ */
+static void ssm_at_sp(double a, double b, double c, double v, double r)
+{
+    if (v > 0.0) {
+        /*@ assert above: r_sp(a, b, c, v) - c > 0.0; */
+        sp_square(a, b, c, v);
+        /*@ assert sq: r * r == (b + v / a) * (b + v / a); */
+        sq_eq(r, b + v / a);
+        /*@ assert lim: a * (r - b) == v; */
+    }
+}
+
+/*@ requires a > 0.0 && b >= 0.0;
+    requires d1 <= d2 && r_ssm_root(a, b, c, d1, r1) && r_ssm_root(a, b, c, d2, r2);
+    assigns \nothing;
+    ensures r_ssm_limit(a, b, c, d1, r1) <= r_ssm_limit(a, b, c, d2, r2);
+ */
+static void ssm_monotone(double a, double b, double c, double d1, double r1, double d2, double r2)
+{
+    /*@ assert sq: d1 - c > 0.0 ==> r1 * r1 <= r2 * r2; */
+    /*@ assert r: d1 - c > 0.0 ==> r1 <= r2; */
+    /*@ assert b_le: d2 - c > 0.0 ==> r2 >= b; */
+}
+
+/*@ requires speed > 0.0 && 0.0 <= best <= 1.0 && limit >= speed * (1.0 - best);
+    assigns \nothing;
+    ensures r_clamp(1.0 - limit / speed, 0.0, 1.0) <= best;
+ */
+static void ssm_gamma_le(double speed, double best, double limit)
+{
+    quot_le(speed * (1.0 - best), speed, 1.0 - best);
+    /*@ assert q: limit / speed >= (speed * (1.0 - best)) / speed; */
+    quot_self(1.0 - best, speed);
+}
+
+/* ssm_reach: V = speed (1 - best) (1 + 1e-6) + E with E >= 0 (the kernel's 1e-9 (a b + a + 701)
+ * for rounding) and R = S_p(V) (1 + 1e-6). A pair of the shared constants at surface distance
+ * d >= R has L(d) >= L(S_p(V)) = V >= speed (1 - best): its gamma_ssm is <= best. */
+/*@ requires a > 0.0 && b >= 0.0 && c >= 0.0 && e >= 0.0;
+    requires speed > 0.0 && 0.0 <= best <= 1.0;
+    requires v == speed * (1.0 - best) * (1.0 + 1.0e-6) + e;
+    requires d >= r_sp(a, b, c, v) * (1.0 + 1.0e-6);
+    requires r_ssm_root(a, b, c, d, r) && r_ssm_root(a, b, c, r_sp(a, b, c, v), rv);
+    assigns \nothing;
+    ensures r_clamp(1.0 - r_ssm_limit(a, b, c, d, r) / speed, 0.0, 1.0) <= best;
+ */
+static void ssm_reach_sound(double a, double b, double c, double e, double speed, double best,
+                            double v, double d, double r, double rv)
+{
+    const double sp = ((v * v) / (2.0 * a)) + (b * v) + c;
+    double lim = 0.0;
+    /*@ assert sp: sp == r_sp(a, b, c, v); */
+    sq_nonneg(v);
+    quot_nonneg(v * v, 2.0 * a);
+    /*@ assert sp_nonneg: r_sp(a, b, c, v) >= 0.0; */
+    /*@ assert d_ge: d >= r_sp(a, b, c, v); */
+    /*@ assert v_ge: v >= speed * (1.0 - best); */
+    ssm_at_sp(a, b, c, v, rv);
+    ssm_monotone(a, b, c, sp, rv, d, r);
+    if ((d - c) > 0.0) {
+        lim = a * (r - b);
+    }
+    if (lim < 0.0) {
+        lim = 0.0;
+    }
+    /*@ assert lim_def: lim == r_ssm_limit(a, b, c, d, r); */
+    /*@ assert lim: lim >= v; */
+    ssm_gamma_le(speed, best, lim);
 }
