@@ -6,7 +6,11 @@
  * pairs (orb, window, SSM, zone), margins included; the decided pair attains it; the result does
  * not depend on the order of the keypoints; every gamma is in [0, 1] exactly; nobody there gives
  * 0 everywhere; a robot at rest gets gamma_io = 0; pg_step works at the maximum capacities, is
- * deterministic and leaves its input alone; the phase advances by Omega_star dt. */
+ * deterministic and leaves its input alone; the phase advances by Omega_star dt. Near ties
+ * (keypoints duplicated with relative offsets of 1e-16 to 1e-5, where the skip tests' slack and
+ * the rounding meet): the orb ratio, the smallest distance and the window proximity equal, bit
+ * for bit, the extreme of the single-pair values over every pair, and the decided pair is the
+ * first that attains it. */
 #include "tc_pg.h"
 
 static PgInput g_in;   /* large: static */
@@ -427,6 +431,99 @@ static void skipping_edges(void)
     (void)tc_end();
 }
 
+/* The exact extremes of a tick over every pair, by the single-pair functions: the largest orb
+ * ratio (pg_orb_ratio), the smallest surface distance (sqrt(|p|^2) - margin, summed as the scan
+ * sums it), the largest window proximity (pg_window_psi), each with the first pair attaining it
+ * (robot points in order, then keypoints). */
+typedef struct {
+    double orb_ratio, min_distance, psi;
+    PgPair pair_io, pair_pw;
+} TcExtremes;
+
+static TcExtremes plain_extremes(const PgConfig* cfg, const PgInput* in)
+{
+    TcExtremes e = {-1.0e300, 1.0e300, -1.0, {-1, -1}, {-1, -1}};
+    uint32_t r, h;
+    for (r = 0; r < in->n_robot; ++r) {
+        for (h = 0; h < in->n_human; ++h) {
+            const double m = in->human_radius[h] + cfg->sensor_uncertainty;
+            const double* x = in->robot_pos[r];
+            const double* xh = in->human_pos[h];
+            const double p0 = xh[0] - x[0], p1 = xh[1] - x[1], p2 = xh[2] - x[2];
+            const double d = sqrt((p0 * p0) + (p1 * p1) + (p2 * p2)) - m;
+            const double u = pg_orb_ratio(x, in->robot_vel[r], xh, m);
+            if (u > e.orb_ratio) {
+                e.orb_ratio = u;
+                e.pair_io.robot = (int32_t)r;
+                e.pair_io.human = (int32_t)h;
+            }
+            e.min_distance = fmin(e.min_distance, d);
+            if (r < in->n_window_points) {
+                const double psi = pg_window_psi((const double(*)[3])in->window[r],
+                                                 cfg->window_n + 1u, xh, m, cfg->alpha);
+                if (psi > e.psi) {
+                    e.psi = psi;
+                    e.pair_pw.robot = (int32_t)r;
+                    e.pair_pw.human = (int32_t)h;
+                }
+            }
+        }
+    }
+    return e;
+}
+
+/* Keypoints duplicated with tiny relative offsets: every law's extreme then has near ties
+ * between a keypoint and its copies, which the scan's skip tests must neither drop nor mistake
+ * for a larger value (kernel/src/pg_step.c; on reals proofs/real/pg_real_skips.c). */
+static void near_ties(void)
+{
+    PgConfig cfg;
+    PgOutput out;
+    const long n = tc_begin_random(79u, 1500, "step near ties: the extremes bit for bit over every pair");
+    for (tc_state.draw = 0; tc_state.draw < n; ++tc_state.draw) {
+        const uint32_t nr = 1u + tc_rng_below(3u);
+        const uint32_t base = 1u + tc_rng_below(6u);
+        const uint32_t copies = 1u + tc_rng_below(4u);
+        uint32_t h, k;
+        TcExtremes e;
+        random_tick(&cfg, &g_in, nr, 1u + tc_rng_below(nr), base * (1u + copies));
+        for (h = 0; h < base; ++h) {
+            for (k = 1; k <= copies; ++k) {
+                const uint32_t c = base * k + h;
+                /* a relative offset of 10^-16 to 10^-5, either way, in one coordinate (or the
+                 * radius); positions and radii stay within their limits */
+                const double rel = pow(10.0, -tc_rng_uniform(5.0, 16.0)) *
+                                   ((tc_rng_below(2u) != 0u) ? 1.0 : -1.0);
+                const uint32_t j = tc_rng_below(4u);
+                memcpy(g_in.human_pos[c], g_in.human_pos[h], sizeof g_in.human_pos[h]);
+                g_in.human_radius[c] = g_in.human_radius[h];
+                g_in.human_age[c] = g_in.human_age[h];
+                if (j < 3u) {
+                    g_in.human_pos[c][j] += rel * fmax(fabs(g_in.human_pos[h][j]), 1e-3);
+                } else {
+                    g_in.human_radius[c] = fmax(g_in.human_radius[h] * (1.0 + rel), 0.0);
+                }
+            }
+        }
+        TC_CHECK(pg_step(&cfg, &g_in, &out) == PG_OK, "status %s", pg_status_str(out.status));
+        e = plain_extremes(&cfg, &g_in);
+        TC_CHECK(tc_same(out.orb_ratio, e.orb_ratio) && out.pair_io.robot == e.pair_io.robot &&
+                     out.pair_io.human == e.pair_io.human,
+                 "orb ratio %.17g at (%d, %d), every pair %.17g at (%d, %d)", out.orb_ratio,
+                 (int)out.pair_io.robot, (int)out.pair_io.human, e.orb_ratio,
+                 (int)e.pair_io.robot, (int)e.pair_io.human);
+        TC_CHECK(tc_same(out.min_distance, e.min_distance), "min distance %.17g, every pair %.17g",
+                 out.min_distance, e.min_distance);
+        TC_CHECK(tc_same(out.psi, e.psi) && out.pair_pw.robot == e.pair_pw.robot &&
+                     out.pair_pw.human == e.pair_pw.human,
+                 "psi %.17g at (%d, %d), every pair %.17g at (%d, %d)", out.psi,
+                 (int)out.pair_pw.robot, (int)out.pair_pw.human, e.psi, (int)e.pair_pw.robot,
+                 (int)e.pair_pw.human);
+        check_aggregate(&cfg, &g_in, &out);
+    }
+    (void)tc_end();
+}
+
 /* Beyond 32 keypoints the fast flags span several words (pg_step.c, fast_flag): a fast keypoint
  * of any index keeps its own SSM constants, wherever it sits among the others. */
 static void many_keypoints(void)
@@ -483,5 +580,6 @@ int main(int argc, char** argv)
     skipping_edges();
     random_ticks();
     many_keypoints();
+    near_ties();
     return tc_summary();
 }
