@@ -66,7 +66,7 @@ def run_case(frama_c: str, source: Path, out: Path, wp_opts: list[str], case: tu
         goals[g] = st if goals.get(g, "Valid") == "Valid" else goals[g]
     all_proved = bool(goals) and all(st == "Valid" for st in goals.values())
     return {"name": f"broken: {name}", "falsified": what, "goals_of_it": len(goals),
-            "all_proved": all_proved,
+            "proved_anyway": all_proved,
             "goals_proved": int(m.group(1)) if m else -1,
             "goals_total": int(m.group(2)) if m else -1,
             "ok": m is not None and bool(goals) and not all_proved,
@@ -104,7 +104,7 @@ def main(argv: list[str]) -> int:
     result["ok"] = bool(result["ok"]) and all(c["ok"] for c in checks)
     result_path.write_text(json.dumps(result, indent=2) + "\n")
     for c in checks:
-        verdict = "all proved" if c.get("all_proved") else "not all proved"
+        verdict = "all proved" if c.get("proved_anyway") else "not all proved"
         print(f"  {'ok  ' if c['ok'] else 'FAIL'} {c['name']}: {c['falsified']} {verdict} "
               f"(expected: not all proved); {c.get('goals_proved', '?')} / "
               f"{c.get('goals_total', '?')} goals of the copy")
