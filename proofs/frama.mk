@@ -11,7 +11,8 @@
 #                     [0, 1], non-decreasing, Lipschitz; and broken copies not proved
 #                     -> proofs/results/wp_real_blends.json (not float evidence)
 #   make proofs-wp-real-skips   the scan's skip tests sound on the real-number model (orb,
-#                     distance, far2, window box) -> proofs/results/wp_real_skips.json
+#                     distance, SSM reach, far2, window box and seed); and broken copies not
+#                     proved -> proofs/results/wp_real_skips.json (not float evidence)
 #   make proofs-wp-real  the same contracts on the real-number model (rounding ignored: never
 #                     float evidence) -> build/frama (not gated, not in PROOF_TARGETS)
 #
@@ -94,14 +95,14 @@ proofs-wp-real:
 	  --jobs $(PG_WP_JOBS) --wp-opts '$(PG_WP_COMMON)'
 
 # the real-number proofs of proofs/real/ (lemmas and lemma functions, never compiled): every goal
-# proved from the cache in seconds; the broken copies run without it
-PG_WP_REAL_OPTS := -wp -wp-prover $(PG_WP_PROVERS) -wp-timeout 10 -wp-par $(PG_WP_PAR) \
-  -wp-cache $(PG_WP_CACHE) -wp-cache-dir $(PG_WP_CACHE_DIR)
+# proved from the cache in seconds; the broken copies run without it (check_broken.py)
+PG_WP_REAL_OPTS := -wp -wp-prover $(PG_WP_PROVERS) -wp-timeout 10 -wp-par $(PG_WP_PAR)
 proofs-wp-real-blends proofs-wp-real-skips: proofs-wp-real-%:
 	@mkdir -p $(PG_FC_BUILD)/real-$* proofs/results $(PG_WP_CACHE_DIR)
 	@$(PY) proofs/wp/run_wp.py --frama-c $(FRAMAC) --out $(PG_FC_BUILD)/real-$* --model 'Typed+real' \
 	  --result proofs/results/wp_real_$*.json --cpp '' --sources proofs/real/pg_real_$*.c \
-	  --jobs 1 --standalone --wp-opts '$(PG_WP_REAL_OPTS)'
+	  --jobs 1 --standalone \
+	  --wp-opts '$(PG_WP_REAL_OPTS) -wp-cache $(PG_WP_CACHE) -wp-cache-dir $(PG_WP_CACHE_DIR)'
 	@$(PY) proofs/real/check_broken.py --frama-c $(FRAMAC) --source proofs/real/pg_real_$*.c \
 	  --out $(PG_FC_BUILD)/real-$* --result proofs/results/wp_real_$*.json --wp-opts '$(PG_WP_REAL_OPTS)'
 

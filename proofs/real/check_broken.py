@@ -13,6 +13,7 @@ may still be proved from the broken one). The result file's "ok" becomes false o
 
 Usage: check_broken.py --frama-c frama-c --source proofs/real/pg_real_blends.c --out build/frama
                        --result proofs/results/wp_real_blends.json --wp-opts '...'
+       (--wp-opts without cache options: every copy runs with -wp-cache none)
 """
 
 from __future__ import annotations
@@ -24,6 +25,9 @@ import shlex
 import subprocess
 import sys
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "wp"))
+from run_wp import parse_goals  # noqa: E402  (the WP log's goals, as make proofs-wp reads them)
 
 # per source: (name, text replaced, replacement, the goals (name prefix after "typed_real_") of
 # which at least one must then stay unproved)
@@ -38,10 +42,12 @@ CASES = {
         ("orb sum test without the factor 2",
          "requires (2.0 + 4.0 * 1.0e-6) * dot <= best * (n2 - m * m);",
          "requires (1.0 + 4.0 * 1.0e-6) * dot <= best * (n2 - m * m);", "orb_sum_bound_"),
-        ("maybe_closer without the margin", "(t + m >= 1.0e-150 && n2 > ((t + m) * (1.0 + 1.0e-6)) * ((t + m) * (1.0 + 1.0e-6)))",
+        ("maybe_closer without the margin",
+         "(t + m >= 1.0e-150 && n2 > ((t + m) * (1.0 + 1.0e-6)) * ((t + m) * (1.0 + 1.0e-6)))",
          "(t >= 1.0e-150 && n2 > (t * (1.0 + 1.0e-6)) * (t * (1.0 + 1.0e-6)))",
          "maybe_closer_sound_"),
-        ("ssm_reach below the needed speed", "requires v == speed * (1.0 - best) * (1.0 + 1.0e-6) + e;",
+        ("ssm_reach below the needed speed",
+         "requires v == speed * (1.0 - best) * (1.0 + 1.0e-6) + e;",
          "requires v == speed * (1.0 - best) * (1.0 - 1.0e-1) + e;", "ssm_reach_sound_"),
     ],
 }
@@ -60,10 +66,8 @@ def run_case(frama_c: str, source: Path, out: Path, wp_opts: list[str], case: tu
     cmd = [frama_c, str(broken), "-wp-model", "Typed+real", *wp_opts, "-wp-cache", "none"]
     log = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
     m = PROVED_RE.search(log)
-    # every goal of the prefix with its status ("[Failed] Goal ..." lines carry none: not proved)
-    goals: dict[str, str] = {}
-    for g, st in re.findall(rf"Goal (typed_real_{prefix}\w*)(?: : (\w+))?", log):
-        goals[g] = st if goals.get(g, "Valid") == "Valid" else goals[g]
+    goals = {g: v["status"] for g, v in parse_goals(log).items()
+             if g.startswith(f"typed_real_{prefix}")}
     all_proved = bool(goals) and all(st == "Valid" for st in goals.values())
     return {"name": f"broken: {name}", "falsified": what, "goals_of_it": len(goals),
             "proved_anyway": all_proved,
@@ -83,20 +87,9 @@ def main(argv: list[str]) -> int:
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    # the cache options are the case's own (none): drop those of the gated run
-    opts = shlex.split(args.wp_opts)
-    keep: list[str] = []
-    skip = 0
-    for o in opts:
-        if skip:
-            skip -= 1
-            continue
-        if o in ("-wp-cache", "-wp-cache-dir"):
-            skip = 1
-            continue
-        keep.append(o)
+    opts = shlex.split(args.wp_opts)  # without cache options: a broken copy is never cached
     source = Path(args.source)
-    checks = [run_case(args.frama_c, source, out, keep, c) for c in CASES[source.name]]
+    checks = [run_case(args.frama_c, source, out, opts, c) for c in CASES[source.name]]
     result_path = Path(args.result)
     result = json.loads(result_path.read_text())
     result["items"] = [i for i in result["items"] if not i["name"].startswith("broken: ")] + checks

@@ -273,35 +273,62 @@ static void capacities_and_guards(void)
     (void)tc_end();
 }
 
-/* pg_step against the single-pair laws and a plain scan of the distances: every gamma, the
- * smallest surface distance and the zone's pair */
-static void check_plain_scan(const PgConfig* cfg, const PgInput* in, const PgOutput* out)
+/* The exact extremes of a tick over every pair, by the single-pair functions: the largest orb
+ * ratio (pg_orb_ratio), the smallest surface distance (sqrt(|p|^2) - margin, summed as the scan
+ * sums it), the largest window proximity (pg_window_psi), each with the first pair attaining it
+ * (robot points in order, then keypoints), and the robot point of the first pair inside the
+ * Reduced Speed Zone (-1 if none). */
+typedef struct {
+    double orb_ratio, min_distance, psi;
+    PgPair pair_io, pair_pw;
+    int32_t zone_robot;
+} TcExtremes;
+
+static TcExtremes plain_extremes(const PgConfig* cfg, const PgInput* in)
 {
-    double dmin = 1.0e9;
-    int32_t zone = -1;
+    TcExtremes e = {-1.0e300, 1.0e300, -1.0, {-1, -1}, {-1, -1}, -1};
     uint32_t r, h;
-    check_aggregate(cfg, in, out);
-    check_ranges(cfg, out);
     for (r = 0; r < in->n_robot; ++r) {
         for (h = 0; h < in->n_human; ++h) {
-            double n2 = 0.0;
-            int j;
-            for (j = 0; j < 3; ++j) {
-                const double d = in->human_pos[h][j] - in->robot_pos[r][j];
-                n2 += d * d;
+            const double m = in->human_radius[h] + cfg->sensor_uncertainty;
+            const double* x = in->robot_pos[r];
+            const double* xh = in->human_pos[h];
+            const double p0 = xh[0] - x[0], p1 = xh[1] - x[1], p2 = xh[2] - x[2];
+            const double d = sqrt((p0 * p0) + (p1 * p1) + (p2 * p2)) - m;
+            const double u = pg_orb_ratio(x, in->robot_vel[r], xh, m);
+            if (u > e.orb_ratio) {
+                e.orb_ratio = u;
+                e.pair_io.robot = (int32_t)r;
+                e.pair_io.human = (int32_t)h;
             }
-            {
-                const double d = sqrt(n2) - (in->human_radius[h] + cfg->sensor_uncertainty);
-                dmin = fmin(dmin, d);
-                if (zone < 0 && d < cfg->rsz_radius) {
-                    zone = (int32_t)r;
+            e.min_distance = fmin(e.min_distance, d);
+            if (e.zone_robot < 0 && d < cfg->rsz_radius) {
+                e.zone_robot = (int32_t)r;
+            }
+            if (r < in->n_window_points) {
+                const double psi = pg_window_psi((const double(*)[3])in->window[r],
+                                                 cfg->window_n + 1u, xh, m, cfg->alpha);
+                if (psi > e.psi) {
+                    e.psi = psi;
+                    e.pair_pw.robot = (int32_t)r;
+                    e.pair_pw.human = (int32_t)h;
                 }
             }
         }
     }
-    TC_CLOSE(out->min_distance, dmin, "min_distance = min over pairs");
-    TC_CHECK(out->pair_rsz.robot == zone, "pair_rsz robot %d, want %d", (int)out->pair_rsz.robot,
-             (int)zone);
+    return e;
+}
+
+/* pg_step against the single-pair laws and a plain scan of the distances: every gamma, the
+ * smallest surface distance and the zone's pair */
+static void check_plain_scan(const PgConfig* cfg, const PgInput* in, const PgOutput* out)
+{
+    const TcExtremes e = plain_extremes(cfg, in);
+    check_aggregate(cfg, in, out);
+    check_ranges(cfg, out);
+    TC_CLOSE(out->min_distance, e.min_distance, "min_distance = min over pairs");
+    TC_CHECK(out->pair_rsz.robot == e.zone_robot, "pair_rsz robot %d, want %d",
+             (int)out->pair_rsz.robot, (int)e.zone_robot);
 }
 
 /* a tick of n_robot points at the origin, n_human keypoints at rest, nothing set yet */
@@ -429,47 +456,6 @@ static void skipping_edges(void)
         TC_CHECK(out.gamma_io < 1.0, "without the contact gamma_io %.17g", out.gamma_io);
     }
     (void)tc_end();
-}
-
-/* The exact extremes of a tick over every pair, by the single-pair functions: the largest orb
- * ratio (pg_orb_ratio), the smallest surface distance (sqrt(|p|^2) - margin, summed as the scan
- * sums it), the largest window proximity (pg_window_psi), each with the first pair attaining it
- * (robot points in order, then keypoints). */
-typedef struct {
-    double orb_ratio, min_distance, psi;
-    PgPair pair_io, pair_pw;
-} TcExtremes;
-
-static TcExtremes plain_extremes(const PgConfig* cfg, const PgInput* in)
-{
-    TcExtremes e = {-1.0e300, 1.0e300, -1.0, {-1, -1}, {-1, -1}};
-    uint32_t r, h;
-    for (r = 0; r < in->n_robot; ++r) {
-        for (h = 0; h < in->n_human; ++h) {
-            const double m = in->human_radius[h] + cfg->sensor_uncertainty;
-            const double* x = in->robot_pos[r];
-            const double* xh = in->human_pos[h];
-            const double p0 = xh[0] - x[0], p1 = xh[1] - x[1], p2 = xh[2] - x[2];
-            const double d = sqrt((p0 * p0) + (p1 * p1) + (p2 * p2)) - m;
-            const double u = pg_orb_ratio(x, in->robot_vel[r], xh, m);
-            if (u > e.orb_ratio) {
-                e.orb_ratio = u;
-                e.pair_io.robot = (int32_t)r;
-                e.pair_io.human = (int32_t)h;
-            }
-            e.min_distance = fmin(e.min_distance, d);
-            if (r < in->n_window_points) {
-                const double psi = pg_window_psi((const double(*)[3])in->window[r],
-                                                 cfg->window_n + 1u, xh, m, cfg->alpha);
-                if (psi > e.psi) {
-                    e.psi = psi;
-                    e.pair_pw.robot = (int32_t)r;
-                    e.pair_pw.human = (int32_t)h;
-                }
-            }
-        }
-    }
-    return e;
 }
 
 /* Keypoints duplicated with tiny relative offsets: every law's extreme then has near ties
