@@ -31,21 +31,67 @@ static double psi_term(double w, double d)
     return pg_max(w / d, 0.0);
 }
 
+/* Samples per block of pg_window_psi. A block's terms are computed by a loop of fixed count, which
+ * gcc -O2 -fno-math-errno vectorises (two square roots and two divisions per instruction on
+ * SSE2), and then added to psi one by one in sample order, so psi is bit for bit the plain sum. */
+#define PG_PSI_BLOCK 8u
+
+/* psi plus the terms of the PG_PSI_BLOCK samples from samples[0], in sample order. */
+/*@ requires valid: \valid_read(samples + (0 .. PG_PSI_BLOCK - 1)) && \valid_read(xh + (0 .. 2)) &&
+                    \valid_read(alpha + (0 .. PG_PSI_BLOCK - 1));
+    requires nonneg: \le_double((double)0.0, psi);
+    exits never: \false;
+    assigns errno;
+    ensures nonneg: \le_double((double)0.0, \result);
+ */
+static double psi_block(const double samples[][3], const double xh[3], double margin,
+                        const double alpha[], double psi)
+{
+    double term[PG_PSI_BLOCK];
+    double sum = psi;
+    uint32_t j;
+    /*@ loop invariant idx: 0 <= j <= PG_PSI_BLOCK;
+        loop invariant nonneg: \forall integer k; 0 <= k < j ==> \le_double((double)0.0, term[k]);
+        loop assigns j, term[0 .. PG_PSI_BLOCK - 1], errno;
+        loop variant PG_PSI_BLOCK - j;
+     */
+    for (j = 0u; j < PG_PSI_BLOCK; ++j) {
+        term[j] = psi_term(alpha[j], surface_distance(samples[j], xh, margin));
+    }
+    /*@ loop invariant idx: 0 <= j <= PG_PSI_BLOCK;
+        loop invariant nonneg: \le_double((double)0.0, sum);
+        loop assigns j, sum;
+        loop variant PG_PSI_BLOCK - j;
+     */
+    for (j = 0u; j < PG_PSI_BLOCK; ++j) {
+        sum += term[j];
+    }
+    return sum;
+}
+
 double pg_window_psi(const double samples[][3], uint32_t n_samples, const double xh[3],
                      double margin, const double alpha[])
 {
+    const uint32_t n = (n_samples < PG_MAX_SAMPLES) ? n_samples : PG_MAX_SAMPLES;
     double psi = 0.0;
     uint32_t i;
-    /* psi = sum of alpha_i over the surface distance of sample i, floored at contact */
-    /*@ loop invariant idx: 0 <= i <= n_samples;
+    /* psi = sum of alpha_i over the surface distance of sample i, floored at contact: whole
+     * blocks first, then the remaining samples */
+    /*@ loop invariant idx: 0 <= i <= n;
         loop invariant nonneg: \le_double((double)0.0, psi);
         loop assigns i, psi, errno;
-        loop variant n_samples - i;
+        loop variant n - i;
      */
-    for (i = 0u; (i < n_samples) && (i < PG_MAX_SAMPLES); ++i) {
-        const double w = alpha[i];
-        const double d = surface_distance(samples[i], xh, margin);
-        psi += psi_term(w, d);
+    for (i = 0u; (i + PG_PSI_BLOCK) <= n; i += PG_PSI_BLOCK) {
+        psi = psi_block(&samples[i], xh, margin, &alpha[i], psi);
+    }
+    /*@ loop invariant idx: 0 <= i <= n;
+        loop invariant nonneg: \le_double((double)0.0, psi);
+        loop assigns i, psi, errno;
+        loop variant n - i;
+     */
+    for (; i < n; ++i) {
+        psi += psi_term(alpha[i], surface_distance(samples[i], xh, margin));
     }
     return psi;
 }
