@@ -73,24 +73,26 @@ double pg_window_psi(const double samples[][3], uint32_t n_samples, const double
                      double margin, const double alpha[])
 {
     const uint32_t n = (n_samples < PG_MAX_SAMPLES) ? n_samples : PG_MAX_SAMPLES;
+    const uint32_t blocks = n / PG_PSI_BLOCK;
     double psi = 0.0;
+    uint32_t b;
     uint32_t i;
-    /* psi = sum of alpha_i over the surface distance of sample i, floored at contact: whole
-     * blocks first, then the remaining samples */
-    /*@ loop invariant idx: 0 <= i <= n;
+    /* psi = sum of alpha_i over the surface distance of sample i, floored at contact: the whole
+     * blocks first, then the samples after them */
+    /*@ loop invariant idx: 0 <= b <= blocks;
         loop invariant nonneg: \le_double((double)0.0, psi);
-        loop assigns i, psi, errno;
-        loop variant n - i;
+        loop assigns b, psi, errno;
+        loop variant blocks - b;
      */
-    for (i = 0u; (i + PG_PSI_BLOCK) <= n; i += PG_PSI_BLOCK) {
-        psi = psi_block(&samples[i], xh, margin, &alpha[i], psi);
+    for (b = 0u; b < blocks; ++b) {
+        psi = psi_block(&samples[b * PG_PSI_BLOCK], xh, margin, &alpha[b * PG_PSI_BLOCK], psi);
     }
-    /*@ loop invariant idx: 0 <= i <= n;
+    /*@ loop invariant idx: blocks * PG_PSI_BLOCK <= i <= n;
         loop invariant nonneg: \le_double((double)0.0, psi);
         loop assigns i, psi, errno;
         loop variant n - i;
      */
-    for (; i < n; ++i) {
+    for (i = blocks * PG_PSI_BLOCK; (i < n_samples) && (i < PG_MAX_SAMPLES); ++i) {
         psi += psi_term(alpha[i], surface_distance(samples[i], xh, margin));
     }
     return psi;
