@@ -326,9 +326,9 @@ void pg_bench_casadi_print(void)
 
 
 def c_flags(opt: str) -> list[str]:
-    """The kernel's code-generation flags (kernel/kernel.mk: PG_OPT, PG_FP, -std=c99)."""
-    return shlex.split(opt) + ["-fno-fast-math", "-ffp-contract=off", "-std=c99",
-                               "-D_POSIX_C_SOURCE=199309L"]
+    """The kernel's code-generation flags (kernel/kernel.mk: PG_OPT, kernel/fp-flags, -std=c99)."""
+    fp = (ROOT / "kernel" / "fp-flags").read_text().split()
+    return shlex.split(opt) + fp + ["-std=c99", "-D_POSIX_C_SOURCE=199309L"]
 
 
 def build_bench(build: Path, lib: Path, casadi: list[Path], cc: str, opt: str) -> Path:

@@ -5,13 +5,14 @@ KERNEL_HDR := $(wildcard kernel/include/phaseguard/*.h) $(wildcard kernel/src/*.
 BUILD ?= build
 CC ?= cc
 
-# the flags of STYLE.md; -ffp-contract=off keeps the binary equal to what was analysed;
+# the flags of STYLE.md; the floating-point ones are in kernel/fp-flags (the cffi extension and the
+# benchmark read them too): -ffp-contract=off keeps the binary equal to what was analysed;
 # -fno-math-errno lets sqrt be the bare instruction (same correctly rounded value; the kernel never
 # reads errno) so that pg_window_psi's blocks vectorise
 PG_WARN := -std=c99 -pedantic -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow \
   -Wstrict-prototypes -Wmissing-prototypes -Wcast-qual -Wfloat-equal -Wdouble-promotion \
   -Wvla -Werror
-PG_FP := -fno-fast-math -ffp-contract=off -fno-math-errno
+PG_FP := $(strip $(file < kernel/fp-flags))
 PG_OPT ?= -O2
 PG_CFLAGS := $(PG_WARN) $(PG_FP) $(PG_OPT) -fPIC -Ikernel/include
 PG_FLAGS_STR := $(PG_OPT) $(PG_FP) -std=c99

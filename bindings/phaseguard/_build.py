@@ -8,8 +8,9 @@ from cffi import FFI
 ROOT = Path(__file__).resolve().parents[2]
 KERNEL = ROOT / "kernel"
 
-# the kernel's own floating-point flags, so the extension computes what was analysed
-FLAGS = ["-std=c99", "-O2", "-fno-fast-math", "-ffp-contract=off"]
+# the kernel's own floating-point flags (kernel/fp-flags, read by kernel/kernel.mk too), so the
+# extension computes what was analysed
+FLAGS = ["-std=c99", "-O2", *(KERNEL / "fp-flags").read_text().split()]
 
 ffibuilder = FFI()
 ffibuilder.cdef((ROOT / "bindings" / "phaseguard.cdef.h").read_text())
