@@ -56,8 +56,8 @@ fi
 
 # ---- the phaseguard package (compiles the kernel into the cffi extension) --------------------
 kstamp=.venv/.kernel.sha256
-kwant=$(cat kernel/include/phaseguard/*.h kernel/src/* kernel/fp-flags bindings/phaseguard/*.py bindings/*.h \
-  pyproject.toml 2>/dev/null | sha256sum | cut -d' ' -f1)
+kwant=$(cat kernel/include/phaseguard/*.h kernel/src/* kernel/fp-flags bindings/phaseguard/*.py \
+  bindings/*.h pyproject.toml 2>/dev/null | sha256sum | cut -d' ' -f1)
 if [ ! -f "$kstamp" ] || [ "$(cat "$kstamp")" != "$kwant" ] || \
    ! .venv/bin/python -c "import phaseguard._pg" 2>/dev/null; then
   say "building and installing the phaseguard package"
