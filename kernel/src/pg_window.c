@@ -31,6 +31,17 @@ static double psi_term(double w, double d)
     return pg_max(w / d, 0.0);
 }
 
+/* Sample s's term of psi: its weight w over its surface distance from xh. */
+/*@ requires valid: \valid_read(s + (0 .. 2)) && \valid_read(xh + (0 .. 2));
+    exits never: \false;
+    assigns errno;
+    ensures nonneg: \le_double((double)0.0, \result);
+ */
+static double sample_term(const double s[3], const double xh[3], double margin, double w)
+{
+    return psi_term(w, surface_distance(s, xh, margin));
+}
+
 /* Samples per block of pg_window_psi. A block's terms are computed by a loop of fixed count, which
  * gcc -O2 -fno-math-errno vectorises (two square roots and two divisions per instruction on
  * SSE2), and then added to psi one by one in sample order, so psi is bit for bit the plain sum. */
@@ -56,7 +67,7 @@ static double psi_block(const double samples[][3], const double xh[3], double ma
         loop variant PG_PSI_BLOCK - j;
      */
     for (j = 0u; j < PG_PSI_BLOCK; ++j) {
-        term[j] = psi_term(alpha[j], surface_distance(samples[j], xh, margin));
+        term[j] = sample_term(samples[j], xh, margin, alpha[j]);
     }
     /*@ loop invariant idx: 0 <= j <= PG_PSI_BLOCK;
         loop invariant nonneg: \le_double((double)0.0, sum);
@@ -87,13 +98,16 @@ double pg_window_psi(const double samples[][3], uint32_t n_samples, const double
     for (b = 0u; b < blocks; ++b) {
         psi = psi_block(&samples[b * PG_PSI_BLOCK], xh, margin, &alpha[b * PG_PSI_BLOCK], psi);
     }
+    /* the tail runs to n; its condition states n's clamp again because cppcheck 2.10 takes
+     * i < n there for always false (knownConditionTrueFalse, a false positive), and a count of
+     * tail samples instead loses Eva's bound on the index */
     /*@ loop invariant idx: blocks * PG_PSI_BLOCK <= i <= n;
         loop invariant nonneg: \le_double((double)0.0, psi);
         loop assigns i, psi, errno;
         loop variant n - i;
      */
     for (i = blocks * PG_PSI_BLOCK; (i < n_samples) && (i < PG_MAX_SAMPLES); ++i) {
-        psi += psi_term(alpha[i], surface_distance(samples[i], xh, margin));
+        psi += sample_term(samples[i], xh, margin, alpha[i]);
     }
     return psi;
 }
