@@ -13,6 +13,9 @@
 #   make proofs-wp-real-skips   the scan's skip tests sound on the real-number model (orb,
 #                     distance, SSM reach, far2, window box and seed); and broken copies not
 #                     proved -> proofs/results/wp_real_skips.json (not float evidence)
+#   make proofs-wp-real-rounding  the scan's distance skip tests on IEEE doubles, each
+#                     operation's rounding stated as a hypothesis (real-number model, rounding
+#                     modelled); and broken copies not proved -> proofs/results/wp_real_rounding.json
 #   make proofs-wp-real  the same contracts on the real-number model (rounding ignored: never
 #                     float evidence) -> build/frama (not gated, not in PROOF_TARGETS)
 #
@@ -71,10 +74,11 @@ export PG_EVA_JOBS
 
 # Both are gated: Eva (0 alarms, 2.5 to 5 min on one core) and WP replayed from the committed
 # cache (about 15 min in two sessions): every goal of every function of PG_WP_SOURCES proved.
-PROOF_TARGETS += proofs-eva proofs-wp proofs-wp-real-blends proofs-wp-real-skips
+PROOF_TARGETS += proofs-eva proofs-wp proofs-wp-real-blends proofs-wp-real-skips \
+  proofs-wp-real-rounding
 
 .PHONY: proofs-eva proofs-wp proofs-wp-real proofs-wp-real-blends proofs-wp-real-skips \
-  proofs-frama-clean
+  proofs-wp-real-rounding proofs-frama-clean
 
 proofs-eva:
 	@mkdir -p $(PG_FC_BUILD) proofs/results
@@ -97,11 +101,13 @@ proofs-wp-real:
 # the real-number proofs of proofs/real/ (lemmas and lemma functions, never compiled): every goal
 # proved from the cache in seconds; the broken copies run without it (check_broken.py)
 PG_WP_REAL_OPTS := -wp -wp-prover $(PG_WP_PROVERS) -wp-timeout 10 -wp-par $(PG_WP_PAR)
-proofs-wp-real-blends proofs-wp-real-skips: proofs-wp-real-%:
+PG_WP_REAL_NOTE_rounding := every operation's IEEE-754 binary64 rounding stated as a hypothesis \
+  (rel, mono; proofs/real/pg_real_rounding.c)
+proofs-wp-real-blends proofs-wp-real-skips proofs-wp-real-rounding: proofs-wp-real-%:
 	@mkdir -p $(PG_FC_BUILD)/real-$* proofs/results $(PG_WP_CACHE_DIR)
 	@$(PY) proofs/wp/run_wp.py --frama-c $(FRAMAC) --out $(PG_FC_BUILD)/real-$* --model 'Typed+real' \
 	  --result proofs/results/wp_real_$*.json --cpp '' --sources proofs/real/pg_real_$*.c \
-	  --jobs 1 --standalone \
+	  --jobs 1 --standalone --model-note "$(PG_WP_REAL_NOTE_$*)" \
 	  --wp-opts '$(PG_WP_REAL_OPTS) -wp-cache $(PG_WP_CACHE) -wp-cache-dir $(PG_WP_CACHE_DIR)'
 	@$(PY) proofs/real/check_broken.py --frama-c $(FRAMAC) --source proofs/real/pg_real_$*.c \
 	  --out $(PG_FC_BUILD)/real-$* --result proofs/results/wp_real_$*.json --wp-opts '$(PG_WP_REAL_OPTS)'

@@ -44,9 +44,15 @@ def _proof_file(doc: dict[str, Any], a: dict[str, Any]) -> str:
     head = {k: data.get(k) for k in PROOF_KEYS if k in data}
     extra = {k: v for k, v in data.items() if k not in (*PROOF_KEYS, "summary", "items")}
     items = sorted(data.get("items", []), key=item_ok)
-    real = "real" in str(data.get("model", "")).lower()
-    warn = ('<p><b>Real-number model: rounding is ignored. This is not evidence about the '
-            "floating-point kernel.</b></p>" if real else "")
+    model = str(data.get("model", "")).lower()
+    warn = ""
+    if "rounding stated as a hypothesis" in model:
+        warn = ("<p><b>Real-number model with each operation's IEEE-754 rounding stated as a "
+                "hypothesis: evidence about doubles under that rounding model (its hypotheses "
+                "restate the kernel's lines by hand), not WP on the float model.</b></p>")
+    elif "real" in model:
+        warn = ("<p><b>Real-number model: rounding is ignored. This is not evidence about the "
+                "floating-point kernel.</b></p>")
     return (f"<h3>{esc(data.get('tool', a['id']))} {badge('PASS' if ok else 'FAIL')}</h3>"
             + _origin(a) + warn + kv(head) + "<h4>summary</h4>" + kv(data.get("summary", {}))
             + (generic(extra, 1) if extra else "")

@@ -1,12 +1,16 @@
 """Checks that WP does NOT prove a real-number proof of proofs/real/ once it is broken on purpose,
-and records the outcome in the result file of make proofs-wp-real-blends / -skips.
+and records the outcome in the result file of make proofs-wp-real-blends / -skips / -rounding.
 
 A contradiction among the trusted axioms (PgCos, PgQuot) would make everything provable, the
 broken copies included; so would a statement that holds whatever the law or the test. Each case
 replaces a piece of the file (the blend rising as 1 - cos becomes 1 + cos, falling; the ramp's
 argument loses its offset; the orb's first skip test loses the factor 2 of |p| (|p| - m) >=
 (n2 - m^2) / 2; maybe_closer forgets the margin; ssm_reach aims below the speed it must
-allow) and runs WP on the whole copy, without the
+allow; in the rounded model a slack factor taken as 1 (maybe_closer's, orb_reach's, the window
+box's), the orb tests' factor 2 or sqrt(3) weakened, the rounded distance not keeping the order of
+its exact value, far2's margin not the largest, psi's rounded sum without the growth of its
+error) and runs WP on the copy (on the
+falsified lemma function alone where it is one), without the
 cache: the goals of the lemma or function the change falsifies first must not all be proved
 (WP assumes every earlier lemma and every callee's contract, proved or not, so a later goal
 may still be proved from the broken one). The result file's "ok" becomes false otherwise.
@@ -50,6 +54,34 @@ CASES = {
          "requires v == speed * (1.0 - best) * (1.0 + 1.0e-6) + e;",
          "requires v == speed * (1.0 - best) * (1.0 - 1.0e-1) + e;", "ssm_reach_sound_"),
     ],
+    "pg_real_rounding.c": [
+        ("the slack's factor rounded away (1.0 + PG_SLACK as 1.0)",
+         "logic real r_c = 1.0000009999999999177333620536956004798412322998046875;",
+         "logic real r_c = 1.0;", "root_beyond_"),
+        ("maybe_closer's distance without rounding's monotonicity",
+         "requires d_mono: S - m >= t ==> D >= t;",
+         "requires d_mono: S - m >= t ==> D >= t - 1.0e-300;", "maybe_closer_rounded_"),
+        ("far2 with the pair's margin above the largest",
+         "requires ranges: 0.0 <= m <= mm <= 1.0e3",
+         "requires ranges: 0.0 <= mm <= m <= 1.0e3", "far_rounded_"),
+        ("orb_reach's slack rounded away (1.0 + 2 PG_SLACK as 1.0)",
+         "logic real r_c2 = 1.0000020000000000575113290324225090444087982177734375;",
+         "logic real r_c2 = 1.0;", "reach_lower_"),
+        ("the orb's first test without the factor 2",
+         "logic real r_c4 = 2.000004000000000115022658064845018088817596435546875;",
+         "logic real r_c4 = 1.000004000000000115022658064845018088817596435546875;",
+         "sum_ratio_le_"),
+        ("the orb's second test with sqrt(3) rounded down to 1.73205",
+         "logic real r_k = 1.7320526000000000532708099854062311351299285888671875;",
+         "logic real r_k = 1.73205;", "box_lo_upper_"),
+        ("the window's box test without its slack (1 - 3 PG_SLACK as 1.0)",
+         "logic real r_c3 = 0.999997000000000024755308913881890475749969482421875;",
+         "logic real r_c3 = 1.0;", "root_beyond_box_"),
+        ("psi's rounded sum without the growth of its error",
+         "    ensures pn <= ((a + al) / q) * (1.0 + 2.0 * r_u * (i + 2)) + 2.0 * (i + 1) * r_eta;",
+         "    ensures pn <= ((a + al) / q) * (1.0 + 2.0 * r_u * (i + 1)) + 2.0 * (i + 1) * r_eta;",
+         "sum_step_"),
+    ],
 }
 PROVED_RE = re.compile(r"Proved goals:\s+(\d+)\s*/\s*(\d+)")
 
@@ -64,6 +96,10 @@ def run_case(frama_c: str, source: Path, out: Path, wp_opts: list[str], case: tu
     broken = out / f"broken-{what}.c"
     broken.write_text(text.replace(old, new))
     cmd = [frama_c, str(broken), "-wp-model", "Typed+real", *wp_opts, "-wp-cache", "none"]
+    if not prefix.startswith("lemma_"):
+        # a lemma function: its own goals are the ones to check (its callees' contracts are
+        # assumed either way), which keeps each copy's run to seconds
+        cmd += ["-wp-fct", what]
     log = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
     m = PROVED_RE.search(log)
     goals = {g: v["status"] for g, v in parse_goals(log).items()
@@ -100,7 +136,7 @@ def main(argv: list[str]) -> int:
         verdict = "all proved" if c.get("proved_anyway") else "not all proved"
         print(f"  {'ok  ' if c['ok'] else 'FAIL'} {c['name']}: {c['falsified']} {verdict} "
               f"(expected: not all proved); {c.get('goals_proved', '?')} / "
-              f"{c.get('goals_total', '?')} goals of the copy")
+              f"{c.get('goals_total', '?')} goals run")
     return 0 if result["ok"] else 1
 
 

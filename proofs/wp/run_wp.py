@@ -158,6 +158,9 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--cpp", required=True)
     ap.add_argument("--wp-opts", required=True)
     ap.add_argument("--sources", nargs="+", required=True)
+    ap.add_argument("--model-note", default="",
+                    help="what the model covers beyond -wp-model, appended to the result's model "
+                         "(proofs/real/pg_real_rounding.c: IEEE rounding as hypotheses)")
     ap.add_argument("--standalone", action="store_true",
                     help="the sources are proofs of their own (proofs/real/), not the kernel: do "
                          "not require every public kernel contract in the run")
@@ -266,7 +269,8 @@ def main(argv: list[str]) -> int:
         "version": version,
         "generated": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
         "command": " & ".join(" ".join(shlex.quote(c) for c in r["cmd"]) for r in runs),
-        "model": args.model + ("" if "real" in args.model else " (IEEE-754 doubles)"),
+        "model": args.model + ("" if "real" in args.model else " (IEEE-754 doubles)")
+                 + (f"; {args.model_note}" if args.model_note else ""),
         "ok": ok,
         "summary": {"goals_proved": proved, "goals_total": total,
                     "goals_not_proved": total - proved,

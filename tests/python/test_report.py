@@ -380,3 +380,22 @@ def test_a_selected_wp_function_with_an_unproved_goal_fails():
     broken = judge_proof(wp(False), ["*config*"])
     assert broken.status == FAIL and "pg_config_validate" in broken.detail
     assert judge_proof(wp(True), ["*config*"]).status == PASS
+
+
+@pytest.mark.parametrize("model, says, never", [
+    ("Typed+real", "rounding is ignored", "stated as a hypothesis"),
+    ("Typed+real; every operation's IEEE-754 binary64 rounding stated as a hypothesis (rel, mono)",
+     "rounding stated as a hypothesis", "rounding is ignored"),
+    ("Typed+float (IEEE-754 doubles)", None, "Real-number model"),
+])
+def test_proof_section_names_the_model(model: str, says: str | None, never: str) -> None:
+    """A real-number proof is labelled as such; one whose rounding is modelled says so instead."""
+    from analysis.report import sections
+    art = {"id": "wp-x", "title": "t", "path": "x.json", "origin": "o", "state": "present",
+           "sha256": "0" * 64}
+    doc = {"data": {"wp-x": {"tool": "frama-c-wp-real", "model": model, "ok": True,
+                             "summary": {}, "items": []}}}
+    html = sections._proof_file(doc, art)
+    if says:
+        assert says in html
+    assert never not in html

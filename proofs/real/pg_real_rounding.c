@@ -1,0 +1,1011 @@
+/* proofs/real/pg_real_rounding.c: the skip tests of the scan (kernel/src/pg_step.c) on IEEE
+ * binary64 doubles, rounding included, for WP on the real-number model (make
+ * proofs-wp-real-rounding). Never compiled: lemma functions, as in pg_real_skips.c, whose
+ * contracts are lemmas over all reals.
+ *
+ * DOUBLES UNDER A STATED ROUNDING MODEL, NOT WP ON THE FLOAT MODEL. Every double the kernel
+ * computes on the way is a variable of its own, and the rounding of each operation is a
+ * hypothesis (a `requires`, next to a table of the source lines it models) that IEEE 754
+ * binary64 with rounding to nearest guarantees:
+ *   rel   |fl(x) - x| <= u |x|, u = 2^-53, x the exact result of the operation on its (double)
+ *         operands, for a sum or difference (one that falls below the normal range is exact) and
+ *         for a product, quotient or square root whose result is normal (r_rnd; N. J. Higham,
+ *         Accuracy and Stability of Numerical Algorithms, 2002, Thm 2.2); where a result may be
+ *         subnormal, |fl(x) - x| <= u |x| + 1e-323 (r_rnd_abs; 1e-323 >= 2^-1075);
+ *   mono  rounding is monotone and leaves a double as it is: x >= d for a double d gives
+ *         fl(x) >= d, x >= 0 gives fl(x) >= 0 (each instance written out where it is used);
+ * and each constant such as (1.0 + PG_SLACK) is the double the compiler folds it to, as an exact
+ * real (r_c, r_c2, ...). Trusted: that the hypotheses restate their lines of pg_step.c and
+ * pg_orb.c (checked by reading, as r_orb_ratio in pg_real_skips.c is), and rel and mono. Inputs
+ * are checked: |p_i| <= 200 (so n2 <= 1.3e5), margins in [0, PG_LIMIT_MARGIN = 30].
+ *
+ * Proved here, each for the kernel's computed doubles (a skipped pair could not have changed the
+ * extreme it was tested against, had it been evaluated):
+ *   maybe_closer_rounded  maybe_closer returning 0: the pair's rounded surface distance
+ *                         fl(fl(sqrt(n2)) - m), and pair_distance's clamp of it, are >= t;
+ *   far_rounded           the far2 test: the same distance >= max(reach, orb_reach);
+ *   orb_reach_rounded     a pair at rounded distance >= orb_reach has pg_orb_ratio's rounded
+ *                         value (every branch, r_orb_ratio_f) <= the best it was computed for;
+ *   orb_sum_rounded, orb_box_rounded
+ *                         orb_may_exceed's two tests: a skipped pair's rounded ratio <= best;
+ *   window_skip_rounded   scan_window's box test and the seed's: every sample of a skipped
+ *                         keypoint is >= the quota away, and its rounded psi (the sum of 65
+ *                         rounded terms at most) is < the psi the quota was computed for.
+ * Together with pg_real_skips.c (the same tests on exact reals) this is the rounding half of
+ * "each law's aggregate is at least its value on every pair" for the orb, the distance laws and
+ * the window. NOT proved: ssm_reach in doubles (the SSM limit's square root and quotients), the
+ * scan's bookkeeping that chains these per-pair facts into the extremes (WP proves on the float
+ * model only what pg_step.c's contracts state), and the link between the hypotheses and the
+ * source, which is by reading. Outside the preconditions, so not covered: the far2 test when
+ * 0 < fl(T + mm) < 1e-150 (a robot point at rest, orb_reach 0, with a tiny reach: the squares
+ * leave the normal range, and unlike maybe_closer point_reach does not refuse such a reach), and
+ * the window's tests for weights whose sum is below 1e-90 (pg_check_window accepts any positive
+ * sum; below it the quotient's slack does not survive its rounding). The same run checks that
+ * broken copies are NOT proved (proofs/real/check_broken.py). */
+
+/*@ // u = 2^-53, binary64's unit roundoff, and the double (1.0 + PG_SLACK), exactly
+    logic real r_u = 1.1102230246251565404236316680908203125e-16;
+    logic real r_c = 1.0000009999999999177333620536956004798412322998046875;
+    logic real r_clamp(real x, real lo, real hi) = x < lo ? lo : (x > hi ? hi : x);
+    // rel: r is x rounded, with relative error at most u
+    predicate r_rnd(real r, real x) =
+      (x >= 0.0 ==> x - r_u * x <= r <= x + r_u * x) &&
+      (x <= 0.0 ==> x + r_u * x <= r <= x - r_u * x);
+ */
+
+/* ---- helpers, each a small nonlinear fact ------------------------------------------------- */
+
+/*@ requires a >= 0.0 && b >= 0.0 && a * a > b * b;
+    assigns \nothing;
+    ensures a > b;
+ */
+static void sq_gt(double a, double b) {}
+
+/*@ requires a >= 0.0 && b >= 0.0 && a * a <= b * b;
+    assigns \nothing;
+    ensures a <= b;
+ */
+static void sq_le(double a, double b) {}
+
+/*@ requires r_rnd(r, x) && x > 0.0;
+    assigns \nothing;
+    ensures r >= x * (1.0 - r_u) && r > 0.0;
+ */
+static void rnd_lo(double r, double x) {}
+
+/*@ requires r_rnd(r, x) && x <= 0.0;
+    assigns \nothing;
+    ensures r <= 0.0;
+ */
+static void rnd_nonpos(double r, double x) {}
+
+/*@ requires r_rnd(r, x) && r > 0.0;
+    assigns \nothing;
+    ensures x > 0.0;
+ */
+static void rnd_pos(double r, double x)
+{
+    if (x <= 0.0) {
+        rnd_nonpos(r, x);
+    }
+}
+
+/*@ requires r_rnd(r, x) && r <= 0.0;
+    assigns \nothing;
+    ensures x <= 0.0;
+ */
+static void rnd_nonpos_back(double r, double x)
+{
+    if (x > 0.0) {
+        rnd_lo(r, x);
+    }
+}
+
+/* fl(fl(fl(b) * c)^2) < n2 = s^2 for the rounded sum b of base, base >= 1e-150: then
+ * fl(sqrt(n2)) > base (the slack c - 1 ~ 1e-6 absorbs the five roundings of ~1.1e-16 each). */
+/*@ requires base_rnd: r_rnd(b, base) && b >= 1.0e-150 && b <= 1.0e10;
+    requires slack: c == r_c;
+    requires w_rnd: r_rnd(w, b * c);
+    requires w2_rnd: r_rnd(w2, w * w);
+    requires root: s >= 0.0 && s * s == n2 && n2 > w2;
+    requires s_rnd: r_rnd(sr, s);
+    assigns \nothing;
+    ensures sr > base;
+ */
+static void root_beyond(double base, double b, double c, double w, double w2, double n2, double s,
+                        double sr)
+{
+    rnd_pos(b, base);
+    rnd_lo(b, base);
+    /*@ assert b_lo: b >= base * (1.0 - r_u); */
+    rnd_lo(w, b * c);
+    /*@ assert w_lo: w >= (b * r_c) * (1.0 - r_u) && w > 0.0; */
+    /*@ assert w_base: w >= base * (1.0 + 0.9e-6); */
+    rnd_lo(w2, w * w);
+    /*@ assert w2_lo: w2 >= (w * w) * (1.0 - r_u); */
+    /*@ assert n2_lo: n2 > (base * (1.0 + 0.8e-6)) * (base * (1.0 + 0.8e-6)); */
+    sq_gt(s, base * (1.0 + 0.8e-6));
+    /*@ assert s_lo: s > base * (1.0 + 0.8e-6) && s > 0.0; */
+    rnd_lo(sr, s);
+    /*@ assert sr_lo: sr >= s * (1.0 - r_u); */
+}
+
+/* ---- maybe_closer -------------------------------------------------------------------------- *
+ *   reach = t + margin;                 R = fl(t + m)
+ *   w = reach * (1.0 + PG_SLACK);       W = fl(R r_c)          (used only when R >= PG_TINY)
+ *   w * w                               W2 = fl(W W)
+ *   may = 0 iff !(reach > 0) || (reach >= PG_TINY && n2 > w * w)
+ * and the distance of the pair (pair_distance, and pg_orb_ratio's d = norm_p - margin, norm_p =
+ * clamp(sqrt(n2), 0, 1e3) = sqrt(n2) for a checked pair):
+ *   sqrt(n2)                            S = fl(s), s = the exact root of n2
+ *   sqrt(n2) - margin                   D = fl(S - m)
+ *   pg_clamp(., -1e3, 1e3)              pair_distance */
+/*@ requires ranges: 0.0 <= m <= 1.0e3 && -1.0e9 <= t <= 1.0e9 && 0.0 <= n2 <= 1.3e5;
+    requires reach_rnd: r_rnd(R, t + m);
+    requires slack: c == r_c;
+    requires w_rnd: R >= 1.0e-150 ==> r_rnd(W, R * c);
+    requires w2_rnd: R >= 1.0e-150 ==> r_rnd(W2, W * W);
+    requires skipped: R <= 0.0 || (R >= 1.0e-150 && n2 > W2);
+    requires root: s >= 0.0 && s * s == n2;
+    requires s_rnd: r_rnd(S, s);
+    requires d_mono: S - m >= t ==> D >= t;
+    assigns \nothing;
+    ensures distance: D >= t;
+    ensures clamped: r_clamp(D, -1.0e3, 1.0e3) >= t;
+ */
+static void maybe_closer_rounded(double t, double m, double n2, double R, double c, double W,
+                                 double W2, double s, double S, double D)
+{
+    if (R <= 0.0) {
+        rnd_nonpos_back(R, t + m);
+        /*@ assert t_le: t <= -m; */
+        /*@ assert s_nonneg: S >= 0.0; */
+    } else {
+        root_beyond(t + m, R, c, W, W2, n2, s, S);
+        /*@ assert beyond: S - m > t; */
+    }
+    /*@ assert s_le: s * s <= 1.3e5 && s <= 361.0; */
+    /*@ assert t_cap: t <= 1.0e3; */
+}
+
+/* ---- scan_point's far2 ----------------------------------------------------------------------- *
+ *   pg_max(t.reach, t.orb_reach) + margin_max     B = fl(T + mm), T the double max (a threshold
+ *                                                 maybe_closer then tests against, or reach)
+ *   (.) * (1.0 + PG_SLACK)                        W = fl(B r_c)
+ *   t.far2 = w * w                                W2 = fl(W W)
+ *   the pair is skipped when n2 > far2 (and it has no SSM constants of its own)
+ * for a keypoint of margin m <= margin_max = mm. */
+/*@ requires ranges: 0.0 <= m <= mm <= 1.0e3 && -1.0e9 <= t <= 1.0e9 && 0.0 <= n2 <= 1.3e5;
+    requires base_rnd: r_rnd(B, t + mm);
+    requires not_tiny: B <= 0.0 || B >= 1.0e-150;
+    requires slack: c == r_c;
+    requires w_rnd: B >= 1.0e-150 ==> r_rnd(W, B * c);
+    requires w2_rnd: B >= 1.0e-150 ==> r_rnd(W2, W * W);
+    requires skipped: n2 > W2;
+    requires root: s >= 0.0 && s * s == n2;
+    requires s_rnd: r_rnd(S, s);
+    requires far_mono: S - m >= t ==> D >= t;
+    assigns \nothing;
+    ensures distance: D >= t;
+ */
+static void far_rounded(double t, double m, double mm, double n2, double B, double c, double W,
+                        double W2, double s, double S, double D)
+{
+    if (B <= 0.0) {
+        rnd_nonpos_back(B, t + mm);
+        /*@ assert t_le: t <= -mm; */
+        /*@ assert s_nonneg: S >= 0.0; */
+    } else {
+        root_beyond(t + mm, B, c, W, W2, n2, s, S);
+        /*@ assert beyond: S - m > t; */
+    }
+}
+
+/* ---- point_reach's orb_reach ----------------------------------------------------------------- *
+ * A pair whose computed surface distance D is at least orb_reach has a computed orb ratio of at
+ * most the best ratio b that orb_reach was computed for (the best only grows, so it is at most
+ * the current one too). The doubles, for robot velocity v and offset p = xh - x (p_i the doubles
+ * the scan computes, fl(xh_i - x_i)):
+ *   pg_norm2(v), sqrt                 vv = fl(fl(fl(v0 v0) + fl(v1 v1)) + fl(v2 v2)), speed = fl(sqrt(vv))
+ *   pg_dist2(xh, x), sqrt             n2 likewise from p, S = fl(sqrt(n2)) (= norm_p: S <= 361)
+ *   pg_dot3(v, p)                     dot = fl(fl(fl(v0 p0) + fl(v1 p1)) + fl(v2 p2))
+ *   pg_dot3(v, p) / norm_p, clamped   A = clamp(fl(dot / S), -1e3, 1e3)
+ *   norm_p - margin                   D = fl(S - m)
+ *   approach / d, capped              Q = fl(A / D), the ratio min(Q, 1e9) (A > 0, D >= 1e-6)
+ *   (speed * (1 + 2e-6)) / best       O = fl(fl(speed c2) / b), orb_reach = clamp(O, 2e-6, 1e9)
+ * A product, quotient or square may fall below the normal range here (a component of v or p
+ * near 0), so rel carries an absolute term: |fl(x) - x| <= u |x| + 1e-323 (>= 2^-1075, half the
+ * smallest subnormal), which holds for every result that does not overflow. orb_reach is computed
+ * only for speed >= PG_TINY and b >= PG_TINY (else it is 1e9, which no checked pair reaches, or
+ * 0 at rest, where every ratio is 0). */
+
+/*@ logic real r_eta = 1.0e-323;
+    logic real r_c2 = 1.0000020000000000575113290324225090444087982177734375;
+    logic real r_min(real a, real b) = a < b ? a : b;
+    // rel with the absolute term, for a product, quotient or square root
+    predicate r_rnd_abs(real r, real x) =
+      (x >= 0.0 ==> x - r_u * x - r_eta <= r <= x + r_u * x + r_eta) &&
+      (x <= 0.0 ==> x + r_u * x - r_eta <= r <= x - r_u * x + r_eta);
+    // ax is |x|
+    predicate r_is_abs(real ax, real x) = ax >= 0.0 && (ax == x || ax == -x);
+    // pg_orb_ratio's branches on its computed doubles (norm_p = S, d = D, approach = A, and
+    // Q = fl(A / D), Qr = fl(A / S))
+    logic real r_orb_ratio_f(real n2, real S, real A, real D, real Q, real Qr, real vv) =
+      (n2 <= 0.0 || S < 1.0e-6) ? (vv > 0.0 ? 1.0e9 : 0.0) :
+      (A <= 0.0 ? r_clamp(Qr, -1.0e10, 0.0) : (D < 1.0e-6 ? 1.0e9 : r_min(Q, 1.0e9)));
+ */
+
+/*@ requires r_rnd_abs(q, x) && r_is_abs(ax, x);
+    assigns \nothing;
+    ensures -(ax * (1.0 + r_u) + r_eta) <= q <= ax * (1.0 + r_u) + r_eta;
+ */
+static void mul_abs(double q, double x, double ax) {}
+
+/* The rounded dot product is at most (sum |v_i| |p_i|) (1 + u)^3 + 3 eta (1 + u)^2. */
+/*@ requires r_is_abs(av0, v0) && r_is_abs(av1, v1) && r_is_abs(av2, v2);
+    requires r_is_abs(ap0, p0) && r_is_abs(ap1, p1) && r_is_abs(ap2, p2);
+    requires q_rnd: r_rnd_abs(q0, v0 * p0) && r_rnd_abs(q1, v1 * p1) && r_rnd_abs(q2, v2 * p2);
+    requires sum_rnd: r_rnd(t1, q0 + q1) && r_rnd(dot, t1 + q2);
+    assigns \nothing;
+    ensures dot <= (av0 * ap0 + av1 * ap1 + av2 * ap2) * ((1.0 + r_u) * (1.0 + r_u) * (1.0 + r_u)) +
+                   3.0 * r_eta * ((1.0 + r_u) * (1.0 + r_u));
+ */
+static void dot_upper(double v0, double v1, double v2, double p0, double p1, double p2,
+                      double av0, double av1, double av2, double ap0, double ap1, double ap2,
+                      double q0, double q1, double q2, double t1, double dot)
+{
+    /*@ assert a0: r_is_abs(av0 * ap0, v0 * p0); */
+    /*@ assert a1: r_is_abs(av1 * ap1, v1 * p1); */
+    /*@ assert a2: r_is_abs(av2 * ap2, v2 * p2); */
+    mul_abs(q0, v0 * p0, av0 * ap0);
+    mul_abs(q1, v1 * p1, av1 * ap1);
+    mul_abs(q2, v2 * p2, av2 * ap2);
+    /*@ assert t1_b: -((av0 * ap0 * (1.0 + r_u) + r_eta) + (av1 * ap1 * (1.0 + r_u) + r_eta)) * (1.0 + r_u) <= t1 <=
+          ((av0 * ap0 * (1.0 + r_u) + r_eta) + (av1 * ap1 * (1.0 + r_u) + r_eta)) * (1.0 + r_u); */
+    /*@ assert dot_b: dot <= (((av0 * ap0 * (1.0 + r_u) + r_eta) + (av1 * ap1 * (1.0 + r_u) + r_eta)) * (1.0 + r_u) +
+          (av2 * ap2 * (1.0 + r_u) + r_eta)) * (1.0 + r_u); */
+}
+
+/* Cauchy-Schwarz on the magnitudes, from Lagrange's identity. */
+/*@ requires a0 >= 0.0 && a1 >= 0.0 && a2 >= 0.0 && b0 >= 0.0 && b1 >= 0.0 && b2 >= 0.0;
+    requires na >= 0.0 && na * na == a0 * a0 + a1 * a1 + a2 * a2;
+    requires nb >= 0.0 && nb * nb == b0 * b0 + b1 * b1 + b2 * b2;
+    assigns \nothing;
+    ensures a0 * b0 + a1 * b1 + a2 * b2 <= na * nb;
+ */
+static void cauchy_schwarz_abs(double a0, double a1, double a2, double b0, double b1, double b2,
+                               double na, double nb)
+{
+    /*@ assert lagrange: (a0 * b0 + a1 * b1 + a2 * b2) * (a0 * b0 + a1 * b1 + a2 * b2) <=
+          (a0 * a0 + a1 * a1 + a2 * a2) * (b0 * b0 + b1 * b1 + b2 * b2); */
+    /*@ assert prod: (na * nb) * (na * nb) == (na * na) * (nb * nb); */
+    /*@ assert sq: (a0 * b0 + a1 * b1 + a2 * b2) * (a0 * b0 + a1 * b1 + a2 * b2) <= (na * nb) * (na * nb); */
+    /*@ assert nonneg: a0 * b0 + a1 * b1 + a2 * b2 >= 0.0 && na * nb >= 0.0; */
+    sq_le((a0 * b0) + (a1 * b1) + (a2 * b2), na * nb);
+}
+
+/* The rounded squared norm is at least (|x|^2 (1 - u) - 3 eta) (1 - u)^2 (every term >= 0). */
+/*@ requires sq_rnd: r_rnd_abs(a0, x0 * x0) && r_rnd_abs(a1, x1 * x1) && r_rnd_abs(a2, x2 * x2);
+    requires sq_mono: a0 >= 0.0 && a1 >= 0.0 && a2 >= 0.0;
+    requires sum_rnd: r_rnd(t1, a0 + a1) && r_rnd(n2, t1 + a2);
+    assigns \nothing;
+    ensures n2 >= ((x0 * x0 + x1 * x1 + x2 * x2) * (1.0 - r_u) - 3.0 * r_eta) * ((1.0 - r_u) * (1.0 - r_u));
+ */
+static void norm_lower(double x0, double x1, double x2, double a0, double a1, double a2,
+                       double t1, double n2)
+{
+    /*@ assert t1_lo: t1 >= (a0 + a1) * (1.0 - r_u) && t1 >= 0.0; */
+    /*@ assert n2_lo: n2 >= (t1 + a2) * (1.0 - r_u); */
+    /*@ assert a_lo: a0 + a1 + a2 >= (x0 * x0 + x1 * x1 + x2 * x2) * (1.0 - r_u) - 3.0 * r_eta; */
+}
+
+/* A magnitude whose rounded squared norm has a rounded root r >= lo >= 1e-150 is at most
+ * r (1 + 1e-15): the absolute terms are below 1e-320, far under lo^2 >= 1e-300. */
+/*@ requires lo >= 1.0e-150 && r >= lo;
+    requires nx >= 0.0 && n2 >= (nx * nx * (1.0 - r_u) - 3.0 * r_eta) * ((1.0 - r_u) * (1.0 - r_u));
+    requires root: s >= 0.0 && s * s == n2;
+    requires r_rnd: r_rnd_abs(r, s);
+    assigns \nothing;
+    ensures nx <= r * (1.0 + 1.0e-15);
+ */
+static void norm_from_root(double nx, double n2, double s, double r, double lo)
+{
+    /*@ assert s_lo: s * (1.0 + r_u) + r_eta >= r && s > 0.0; */
+    /*@ assert s_up: r * (1.0 + 1.2e-16) >= s; */
+    /*@ assert n2_up: n2 <= (r * (1.0 + 1.2e-16)) * (r * (1.0 + 1.2e-16)); */
+    /*@ assert nx_sq: nx * nx <= (r * (1.0 + 1.0e-15)) * (r * (1.0 + 1.0e-15)); */
+    sq_le(nx, r * (1.0 + 1.0e-15));
+}
+
+/*@ requires r_is_abs(ax, x);
+    assigns \nothing;
+    ensures ax * ax == x * x;
+ */
+static void abs_sq(double ax, double x) {}
+
+/*@ requires 0.0 <= a <= c && 0.0 <= b <= d;
+    assigns \nothing;
+    ensures a * b <= c * d;
+ */
+static void mul_le(double a, double b, double c, double d) {}
+
+/* A checked offset (|p_i| <= 200) has S = fl(sqrt(n2)) <= 362. */
+/*@ requires -200.0 <= p0 <= 200.0 && -200.0 <= p1 <= 200.0 && -200.0 <= p2 <= 200.0;
+    requires r_rnd_abs(a0, p0 * p0) && r_rnd_abs(a1, p1 * p1) && r_rnd_abs(a2, p2 * p2);
+    requires a0 >= 0.0 && a1 >= 0.0 && a2 >= 0.0 && r_rnd(an, a0 + a1) && r_rnd(n2, an + a2);
+    requires s >= 0.0 && s * s == n2 && r_rnd_abs(S, s);
+    assigns \nothing;
+    ensures n2 <= 1.3e5 && s <= 361.0 && S <= 362.0;
+ */
+static void offset_cap(double p0, double p1, double p2, double a0, double a1, double a2,
+                       double an, double n2, double s, double S)
+{
+    /*@ assert sq: p0 * p0 <= 4.0e4 && p1 * p1 <= 4.0e4 && p2 * p2 <= 4.0e4; */
+    /*@ assert a_up: a0 <= 4.0001e4 && a1 <= 4.0001e4 && a2 <= 4.0001e4; */
+    /*@ assert an_up: an <= 8.0003e4; */
+    sq_le(s, 361.0);
+}
+
+/* orb_reach's quotient: O b >= speed (1 + 1.99e-6) (the slack c2 - 1 = 2e-6 less three
+ * roundings). */
+/*@ requires speed >= 1.0e-150 && 1.0e-150 <= b <= 1.0e9;
+    requires c2 == r_c2 && r_rnd(sc, speed * c2) && r_rnd(O, q) && q * b == sc;
+    assigns \nothing;
+    ensures O * b >= speed * (1.0 + 1.99e-6);
+ */
+static void reach_lower(double speed, double b, double c2, double sc, double q, double O)
+{
+    /*@ assert sc_lo: sc >= speed * c2 * (1.0 - r_u) && sc > 0.0; */
+    /*@ assert q_pos: q > 0.0; */
+    /*@ assert o_lo: O >= q * (1.0 - r_u); */
+    /*@ assert ob: O * b >= sc * (1.0 - r_u); */
+}
+
+/* D >= clamp(O, 2e-6, 1e9) and D <= 362 give D >= O. */
+/*@ requires orb_reach == r_clamp(O, 2.0e-6, 1.0e9) && D >= orb_reach && D <= 362.0;
+    assigns \nothing;
+    ensures O <= D && D >= 2.0e-6;
+ */
+static void reach_clamp(double O, double orb_reach, double D) {}
+
+/* The rounded approach, from the rounded dot product bounded by |v| |p| <= speed S (1 + 1e-15)^2. */
+/*@ requires S >= 2.0e-6 && speed >= 1.0e-150;
+    requires dot <= e * ((1.0 + r_u) * (1.0 + r_u) * (1.0 + r_u)) + 3.0 * r_eta * ((1.0 + r_u) * (1.0 + r_u));
+    requires e <= (speed * (1.0 + 1.0e-15)) * (S * (1.0 + 1.0e-15));
+    requires r_rnd_abs(A1, x) && x * S == dot;
+    assigns \nothing;
+    ensures A1 <= speed * (1.0 + 2.6e-15);
+ */
+static void approach_upper(double S, double speed, double dot, double e, double x, double A1)
+{
+    /*@ assert k: (1.0 + 1.0e-15) * (1.0 + 1.0e-15) * ((1.0 + r_u) * (1.0 + r_u) * (1.0 + r_u)) <= 1.0 + 2.4e-15; */
+    /*@ assert e_pos: e * ((1.0 + r_u) * (1.0 + r_u) * (1.0 + r_u)) <=
+          (speed * S) * ((1.0 + 1.0e-15) * (1.0 + 1.0e-15) * ((1.0 + r_u) * (1.0 + r_u) * (1.0 + r_u))); */
+    /*@ assert e_up: e * ((1.0 + r_u) * (1.0 + r_u) * (1.0 + r_u)) <= (speed * S) * (1.0 + 2.4e-15); */
+    /*@ assert dot_up: dot <= (speed * S) * (1.0 + 2.4e-15) + 4.0 * r_eta; */
+    /*@ assert x_up: x * S <= (speed * (1.0 + 2.4e-15)) * S + 4.0 * r_eta; */
+    /*@ assert x_up2: x <= speed * (1.0 + 2.4e-15) + 2.0e-317; */
+    /*@ assert tiny: r_eta <= speed * 1.0e-100 && 2.0e-317 <= speed * 1.0e-100; */
+}
+
+/* The ratio's quotient: A / D <= b. */
+/*@ requires A > 0.0 && A <= A1 && A1 <= speed * (1.0 + 2.6e-15) && speed >= 1.0e-150;
+    requires O * b >= speed * (1.0 + 1.99e-6) && 0.0 < b && O <= D && D > 0.0;
+    assigns \nothing;
+    ensures A / D <= b;
+ */
+static void ratio_le(double A, double A1, double speed, double O, double b, double D)
+{
+    /*@ assert ab: A <= O * b; */
+    /*@ assert db: O * b <= D * b; */
+    /*@ assert adb: A <= b * D; */
+}
+
+/* The lemma; np = |p| and nv = |v| exactly. v at rest is not here (orb_reach 0, every ratio 0);
+ * neither is orb_reach = 1e9 (best or speed below PG_TINY), which no checked pair's D reaches. */
+/*@ requires ranges: m >= 0.0 && -200.0 <= p0 <= 200.0 && -200.0 <= p1 <= 200.0 && -200.0 <= p2 <= 200.0;
+    requires r_is_abs(av0, v0) && r_is_abs(av1, v1) && r_is_abs(av2, v2);
+    requires r_is_abs(ap0, p0) && r_is_abs(ap1, p1) && r_is_abs(ap2, p2);
+    requires norms: np >= 0.0 && np * np == p0 * p0 + p1 * p1 + p2 * p2 &&
+                    nv >= 0.0 && nv * nv == v0 * v0 + v1 * v1 + v2 * v2;
+    requires dot_rnd: r_rnd_abs(q0, v0 * p0) && r_rnd_abs(q1, v1 * p1) && r_rnd_abs(q2, v2 * p2) &&
+                      r_rnd(t1, q0 + q1) && r_rnd(dot, t1 + q2);
+    requires n2_rnd: r_rnd_abs(a0, p0 * p0) && r_rnd_abs(a1, p1 * p1) && r_rnd_abs(a2, p2 * p2) &&
+                     a0 >= 0.0 && a1 >= 0.0 && a2 >= 0.0 && r_rnd(an, a0 + a1) && r_rnd(n2, an + a2);
+    requires vv_rnd: r_rnd_abs(b0, v0 * v0) && r_rnd_abs(b1, v1 * v1) && r_rnd_abs(b2, v2 * v2) &&
+                     b0 >= 0.0 && b1 >= 0.0 && b2 >= 0.0 && r_rnd(bn, b0 + b1) && r_rnd(vv, bn + b2);
+    requires roots: s >= 0.0 && s * s == n2 && sv >= 0.0 && sv * sv == vv;
+    requires s_rnd: r_rnd_abs(S, s) && r_rnd_abs(speed, sv);
+    requires tiny: speed >= 1.0e-150 && 1.0e-150 <= b <= 1.0e9;
+    requires reach_rnd: c2 == r_c2 && r_rnd(sc, speed * c2) && r_rnd(O, sc / b);
+    requires reach: orb_reach == r_clamp(O, 2.0e-6, 1.0e9);
+    requires tested: D >= orb_reach;
+    requires d_mono: D <= S;
+    requires approach_rnd: r_rnd_abs(A1, dot / S) && A == r_clamp(A1, -1.0e3, 1.0e3);
+    requires ratio_mono: A / D <= b ==> Q <= b;
+    assigns \nothing;
+    ensures ratio: r_orb_ratio_f(n2, S, A, D, Q, Qr, vv) <= b;
+ */
+static void orb_reach_rounded(double v0, double v1, double v2, double p0, double p1, double p2,
+                              double av0, double av1, double av2, double ap0, double ap1,
+                              double ap2, double np, double nv, double q0, double q1, double q2,
+                              double t1, double dot, double a0, double a1, double a2, double an,
+                              double n2, double b0, double b1, double b2, double bn, double vv,
+                              double s, double sv, double S, double speed, double m, double b,
+                              double c2, double sc, double O, double orb_reach, double D,
+                              double A1, double A, double Q, double Qr)
+{
+    dot_upper(v0, v1, v2, p0, p1, p2, av0, av1, av2, ap0, ap1, ap2, q0, q1, q2, t1, dot);
+    abs_sq(av0, v0);
+    abs_sq(av1, v1);
+    abs_sq(av2, v2);
+    abs_sq(ap0, p0);
+    abs_sq(ap1, p1);
+    abs_sq(ap2, p2);
+    cauchy_schwarz_abs(av0, av1, av2, ap0, ap1, ap2, nv, np);
+    offset_cap(p0, p1, p2, a0, a1, a2, an, n2, s, S);
+    reach_clamp(O, orb_reach, D);
+    norm_lower(p0, p1, p2, a0, a1, a2, an, n2);
+    norm_from_root(np, n2, s, S, 2.0e-6);
+    norm_lower(v0, v1, v2, b0, b1, b2, bn, vv);
+    norm_from_root(nv, vv, sv, speed, 1.0e-150);
+    mul_le(nv, np, speed * (1.0 + 1.0e-15), S * (1.0 + 1.0e-15));
+    approach_upper(S, speed, dot, (av0 * ap0) + (av1 * ap1) + (av2 * ap2), dot / S, A1);
+    reach_lower(speed, b, c2, sc, sc / b, O);
+    /*@ assert not_contact: n2 > 0.0 && S >= 1.0e-6 && D >= 1.0e-6; */
+    if (A > 0.0) {
+        ratio_le(A, A1, speed, O, b, D);
+    }
+}
+
+/* ---- orb_may_exceed's first test ------------------------------------------------------------- *
+ *   margin * margin                       m2 = fl(m m)
+ *   margin + 2.0 * PG_MIN_DISTANCE        cm = fl(m + e2), e2 the double 2e-6
+ *   (.) * (1.0 + PG_SLACK)                c = fl(cm r_c)
+ *   c * c                                 contact2 = fl(c c); the test needs n2 > contact2
+ *   (2.0 + 4.0 * PG_SLACK) * dot          L = fl(c4 dot), c4 the double 2.000004
+ *   n2 - margin2                          g = fl(n2 - m2)
+ *   best * (.)                            R = fl(best g); skipped when L <= R, for best = 0 or
+ *                                         best >= PG_TINY (the test's `trusted`)
+ * dot is the double pg_orb_ratio computes from the same v and p (pair_orb passes it), and the
+ * ratio's doubles are those of orb_reach_rounded. The real-number argument is orb_sum_bound's
+ * (pg_real_skips.c): |p| (|p| - m) >= (n2 - m^2) / 2; rounding costs about 2.5e-8 of the slack
+ * 2e-6 here, most of it in fl(S - m), whose operands are up to 361 m while S - m > 2e-6. */
+
+/*@ logic real r_c4 = 2.000004000000000115022658064845018088817596435546875;
+    logic real r_e2 = 0.00000199999999999999990949622365177251737122787744738161563873291015625;
+    // orb_may_exceed's contact test passed: n2 > fl(fl(fl(m + e2) r_c)^2)
+    predicate r_outside_contact_rnd(real m, real e2, real c, real cm, real cc, real contact2,
+                                    real n2) =
+      e2 == r_e2 && c == r_c && r_rnd(cm, m + e2) && r_rnd(cc, cm * c) &&
+      r_rnd(contact2, cc * cc) && n2 > contact2;
+    // pg_orb_ratio's doubles from dot and S = fl(sqrt(n2)) (as in orb_reach_rounded), with the
+    // signs and the order that rounding keeps
+    // the signs the test's two sides keep: fl(0 g) = 0, and fl(c dot) > 0 for dot > 0, c >= 1
+    predicate r_test_signs(real best, real rhs, real dot, real lhs) =
+      (best == 0.0 ==> rhs == 0.0) && (dot > 0.0 ==> lhs > 0.0);
+    predicate r_ratio_rnd(real dot, real m, real s, real S, real D, real A1, real A, real Q,
+                          real best) =
+      r_rnd_abs(S, s) && r_rnd(D, S - m) && r_rnd_abs(A1, dot / S) &&
+      A == r_clamp(A1, -1.0e3, 1.0e3) && (dot <= 0.0 ==> A1 <= 0.0) && (A / D <= best ==> Q <= best);
+ */
+
+/* Outside the rounded contact sphere: s - m > 1.9999e-6. */
+/*@ requires 0.0 <= m <= 30.0 && e2 == r_e2 && c == r_c;
+    requires r_rnd(cm, m + e2) && r_rnd(cc, cm * c) && r_rnd(contact2, cc * cc);
+    requires n2 > contact2 && s >= 0.0 && s * s == n2;
+    assigns \nothing;
+    ensures s - m >= 1.9999e-6;
+ */
+static void contact_rounded(double m, double e2, double c, double cm, double cc, double contact2,
+                            double n2, double s)
+{
+    /*@ assert cm_lo: cm >= (m + e2) * (1.0 - r_u) && cm > 0.0; */
+    /*@ assert cc_lo: cc >= (m + e2) * (1.0 + 0.9e-6) && cc > 0.0; */
+    /*@ assert c2_lo: contact2 >= (cc * cc) * (1.0 - r_u); */
+    /*@ assert n2_lo: n2 > ((m + e2) * (1.0 + 0.8e-6)) * ((m + e2) * (1.0 + 0.8e-6)); */
+    sq_gt(s, (m + e2) * (1.0 + 0.8e-6));
+}
+
+/* The rounded n2 - m^2 is within 1e-9 of its exact value outside the contact sphere. */
+/*@ requires 0.0 <= m <= 30.0 && s >= 0.0 && s * s == n2 && s - m >= 1.9999e-6;
+    requires r_rnd_abs(m2, m * m) && r_rnd(g, n2 - m2);
+    assigns \nothing;
+    ensures g <= (n2 - m * m) * (1.0 + 1.0e-9) && n2 - m * m >= 3.9e-12;
+ */
+static void diff_upper(double m, double s, double n2, double m2, double g)
+{
+    /*@ assert d: n2 - m * m == (s - m) * (s + m); */
+    /*@ assert lo: n2 - m * m >= 1.9999e-6 * (2.0 * m + 1.9999e-6); */
+    /*@ assert m2_lo: m2 >= m * m * (1.0 - r_u) - r_eta; */
+    /*@ assert err: r_u * (m * m) + r_eta <= (n2 - m * m) * 8.4e-10; */
+    /*@ assert g_raw: g <= (n2 - m2) * (1.0 + r_u); */
+}
+
+/* The rounded surface distance keeps 1 - 2.2e-8 of its exact value (S up to 362, S - m > 2e-6). */
+/*@ requires s >= 0.0 && s <= 361.0 && s - m >= 1.9999e-6 && m >= 0.0;
+    requires r_rnd_abs(S, s) && r_rnd(D, S - m);
+    assigns \nothing;
+    ensures D >= (s - m) * (1.0 - 2.2e-8) && D > 0.0;
+ */
+static void distance_lower(double s, double m, double S, double D)
+{
+    /*@ assert sm: S - m >= (s - m) - (r_u * s + r_eta); */
+    /*@ assert rel: r_u * s + r_eta <= (s - m) * 2.01e-8; */
+    /*@ assert sm2: S - m >= (s - m) * (1.0 - 2.01e-8) && S - m > 0.0; */
+}
+
+/* A test fl(c4 dot) <= fl(best g) (c4 >= 1) bounds the rounded dot product. */
+/*@ requires c4 >= 1.0 && dot > 0.0 && best >= 1.0e-150 && g > 0.0;
+    requires r_rnd_abs(L, c4 * dot) && r_rnd_abs(R, best * g) && L <= R;
+    assigns \nothing;
+    ensures dot * c4 <= best * g * (1.0 + 2.3e-16) + 2.1 * r_eta;
+ */
+static void dot_from_test(double c4, double dot, double best, double g, double L, double R)
+{
+    /*@ assert l_lo: L >= c4 * dot * (1.0 - r_u) - r_eta; */
+    /*@ assert r_up: R <= best * g * (1.0 + r_u) + r_eta; */
+}
+
+/*@ requires s >= 1.9999e-6 && x * s <= y * s + 1.2 * r_eta;
+    assigns \nothing;
+    ensures x <= y + 1.0e-317;
+ */
+static void slack_div(double x, double y, double s)
+{
+    /*@ assert d: (x - y) * s <= 1.2 * r_eta; */
+    /*@ assert e: 1.2 * r_eta <= 1.0e-317 * s; */
+}
+
+/*@ // the bounds on the ratio's doubles that the tests' lemmas derive, x = dot / S exactly
+    predicate r_quot_bounds(real dot, real m, real s, real S, real D, real A1, real A, real x) =
+      S >= s * (1.0 - r_u) - r_eta && D >= (s - m) * (1.0 - 2.2e-8) &&
+      A > 0.0 && A <= A1 && A1 <= x * (1.0 + r_u) + r_eta && x * S == dot;
+ */
+
+/* The ratio's quotient from a bound on the rounded dot product: A / D <= best. */
+/*@ requires best >= 1.0e-150 && s >= 1.9999e-6 && s - m >= 1.9999e-6 && m >= 0.0;
+    requires dot > 0.0 && dot <= best * (s * (s - m)) * 0.9999992 + 1.0e-300;
+    requires quot: r_quot_bounds(dot, m, s, S, D, A1, A, x);
+    assigns \nothing;
+    ensures A / D <= best;
+ */
+static void ratio_from_dot(double best, double s, double m, double dot, double S, double D,
+                           double A, double A1, double x)
+{
+    /*@ assert s_lo: S >= s * (1.0 - 2.3e-16) && S > 0.0 && x > 0.0; */
+    /*@ assert xs: x * (s * (1.0 - 2.3e-16)) <= dot; */
+    /*@ assert xs2: x * s <= (best * (s - m) * 0.9999993) * s + 1.1e-300; */
+    /*@ assert x_up: x <= best * (s - m) * 0.9999993 + 1.0e-294; */
+    /*@ assert a_up: A <= best * (s - m) * 0.9999994 + 1.0e-293; */
+    /*@ assert d_lo: best * D >= best * (s - m) * (1.0 - 2.2e-8); */
+    /*@ assert tiny: 1.0e-293 <= best * (s - m) * 1.0e-7; */
+    /*@ assert adb: A <= best * D; */
+}
+
+/* The ratio's quotient: A / D <= best. */
+/*@ requires best >= 1.0e-150 && s > 0.0 && s - m >= 1.9999e-6 && m >= 0.0 && n2 == s * s;
+    requires nm >= 3.9e-12 && nm == n2 - m * m && g <= nm * (1.0 + 1.0e-9);
+    requires dot > 0.0 && dot * r_c4 <= best * g * (1.0 + 2.3e-16) + 2.1 * r_eta;
+    requires quot: r_quot_bounds(dot, m, s, S, D, A1, A, x);
+    assigns \nothing;
+    ensures A / D <= best;
+ */
+static void sum_ratio_le(double best, double s, double m, double n2, double nm, double g,
+                         double dot, double S, double D, double A, double A1, double x)
+{
+    /*@ assert half: s * (s - m) >= nm / 2.0; */
+    /*@ assert dot_up: dot <= best * nm * (1.0 + 1.01e-9) / r_c4 + 1.1 * r_eta; */
+    /*@ assert dot_up2: dot <= best * (s * (s - m)) * (1.0 + 1.01e-9) / 1.000002 + 1.1 * r_eta; */
+    /*@ assert dot_up3: dot <= best * (s * (s - m)) * 0.9999992 + 1.0e-300; */
+    ratio_from_dot(best, s, m, dot, S, D, A, A1, x);
+}
+
+/* The lemma: a pair that the first test skips has a computed ratio of at most best. */
+/*@ requires ranges: 0.0 <= m <= 30.0 && 0.0 <= n2 <= 1.3e5 && s >= 0.0 && s * s == n2;
+    requires trusted: best == 0.0 || 1.0e-150 <= best <= 1.0e9;
+    requires contact_rnd: r_outside_contact_rnd(m, e2, c, cm, cc, contact2, n2);
+    requires test_rnd: c4 == r_c4 && r_rnd_abs(m2, m * m) && r_rnd(g, n2 - m2) &&
+                       r_rnd_abs(L, c4 * dot) && r_rnd_abs(R, best * g) && L <= R;
+    requires signs: r_test_signs(best, R, dot, L);
+    requires ratio_rnd: r_ratio_rnd(dot, m, s, S, D, A1, A, Q, best);
+    assigns \nothing;
+    ensures ratio: r_orb_ratio_f(n2, S, A, D, Q, Qr, vv) <= best;
+ */
+static void orb_sum_rounded(double m, double n2, double s, double best, double e2, double c,
+                            double cm, double cc, double contact2, double c4, double m2,
+                            double g, double dot, double L, double R, double S, double D,
+                            double A1, double A, double Q, double Qr, double vv)
+{
+    contact_rounded(m, e2, c, cm, cc, contact2, n2, s);
+    /*@ assert s_cap: s <= 361.0; */
+    distance_lower(s, m, S, D);
+    diff_upper(m, s, n2, m2, g);
+    /*@ assert not_contact: n2 > 0.0 && S >= 1.0e-6 && D >= 1.0e-6; */
+    if ((A > 0.0) && (best > 0.0)) {
+        /*@ assert a1_pos: A1 > 0.0 && dot > 0.0; */
+        dot_from_test(c4, dot, best, g, L, R);
+        sum_ratio_le(best, s, m, n2, n2 - (m * m), g, dot, S, D, A, A1, dot / S);
+    }
+    /*@ assert zero_best: best == 0.0 ==> A <= 0.0; */
+}
+
+/* ---- orb_may_exceed's second test ------------------------------------------------------------ *
+ *   max |p_i|                             a (fabs and max are exact)
+ *   n2 * (1.0 - PG_SLACK)                 k1 = fl(n2 c1), c1 the double 1 - 1e-6
+ *   PG_SQRT3_UP * a                       ka = fl(K a), K the double 1.7320526
+ *   margin * (.)                          mk = fl(m ka)
+ *   (.) - (.)                             lo = fl(k1 - mk)
+ *   (1.0 + PG_SLACK) * dot                Lc = fl(r_c dot)
+ *   best * lo                             Rb = fl(best lo); skipped when lo > 0 and Lc <= Rb
+ * after the contact test of the first (n2 > contact2). The real-number argument is
+ * orb_box_bound's: |p| <= sqrt(3) max |p_i| and K / sqrt(3) = 1 + 1.04e-6 covers the rounding of
+ * n2; the factor 1 + 1e-6 on dot covers fl(S - m) (2.2e-8). */
+
+/*@ logic real r_c1 = 0.99999899999999997124433548378874547779560089111328125;
+    logic real r_k = 1.7320526000000000532708099854062311351299285888671875;
+ */
+
+/* The rounded n2 of an offset whose largest magnitude is a: s <= 1.732051 a (s >= 2e-6). */
+/*@ requires r_is_abs(ap0, p0) && r_is_abs(ap1, p1) && r_is_abs(ap2, p2);
+    requires a >= ap0 && a >= ap1 && a >= ap2;
+    requires r_rnd_abs(a0, p0 * p0) && r_rnd_abs(a1, p1 * p1) && r_rnd_abs(a2, p2 * p2);
+    requires a0 >= 0.0 && a1 >= 0.0 && a2 >= 0.0 && r_rnd(an, a0 + a1) && r_rnd(n2, an + a2);
+    requires s >= 1.9999e-6 && s * s == n2;
+    assigns \nothing;
+    ensures s <= 1.732051 * a && a >= 1.15e-6;
+ */
+static void box_norm(double p0, double p1, double p2, double ap0, double ap1, double ap2,
+                     double a, double a0, double a1, double a2, double an, double n2, double s)
+{
+    abs_sq(ap0, p0);
+    abs_sq(ap1, p1);
+    abs_sq(ap2, p2);
+    /*@ assert sq: p0 * p0 <= a * a && p1 * p1 <= a * a && p2 * p2 <= a * a; */
+    /*@ assert a_up: a0 <= a * a * (1.0 + r_u) + r_eta && a1 <= a * a * (1.0 + r_u) + r_eta &&
+                     a2 <= a * a * (1.0 + r_u) + r_eta; */
+    /*@ assert n2_up: n2 <= (3.0 * (a * a)) * (1.0 + 4.0e-16) + 4.0 * r_eta; */
+    /*@ assert a_lo: a * a >= 1.3e-12; */
+    /*@ assert n2_up2: s * s <= (1.732051 * a) * (1.732051 * a); */
+    sq_le(s, 1.732051 * a);
+}
+
+/* lo <= s (s - m) - 0.9998e-6 n2 + eta, all rounded. */
+/*@ requires c1 == r_c1 && k == r_k && m >= 0.0 && a >= 1.15e-6 && s <= 1.732051 * a;
+    requires s >= 1.9999e-6 && s * s == n2 && s <= 361.0 && s - m >= 1.9999e-6;
+    requires r_rnd(k1, n2 * c1) && r_rnd(ka, k * a) && r_rnd_abs(mk, m * ka) && r_rnd(lo, k1 - mk);
+    requires lo > 0.0;
+    assigns \nothing;
+    ensures lo <= (s * (s - m) - 0.9998e-6 * n2 + 2.0 * r_eta) * (1.0 + r_u);
+ */
+static void box_lo_upper(double c1, double k, double m, double a, double s, double n2, double k1,
+                         double ka, double mk, double lo)
+{
+    /*@ assert k1_up: k1 <= n2 * (1.0 - 0.9999e-6); */
+    /*@ assert ka_lo: ka >= 1.7320525 * a; */
+    /*@ assert mk_lo: mk >= m * (1.7320524 * a) - r_eta; */
+    /*@ assert ms: m * (1.7320524 * a) >= m * s; */
+    /*@ assert diff: k1 - mk <= n2 * (1.0 - 0.9999e-6) - m * s + r_eta; */
+    /*@ assert diff_pos: k1 - mk > 0.0; */
+    /*@ assert lo_up: lo <= (k1 - mk) * (1.0 + r_u); */
+}
+
+/* The ratio's quotient for the second test: A / D <= best. */
+/*@ requires best >= 1.0e-150 && s >= 1.9999e-6 && s - m >= 1.9999e-6 && m >= 0.0 && n2 == s * s;
+    requires lo <= (s * (s - m) - 0.9998e-6 * n2 + 2.0 * r_eta) * (1.0 + r_u) && lo > 0.0;
+    requires dot > 0.0 && dot * r_c <= best * lo * (1.0 + 2.3e-16) + 2.1 * r_eta;
+    requires quot: r_quot_bounds(dot, m, s, S, D, A1, A, x);
+    assigns \nothing;
+    ensures A / D <= best;
+ */
+static void box_ratio_le(double best, double s, double m, double n2, double lo, double dot,
+                         double S, double D, double A, double A1, double x)
+{
+    /*@ assert lo_up: lo <= (s * (s - m)) * (1.0 + r_u) + 3.0 * r_eta; */
+    /*@ assert dot_up: dot * r_c <= best * (s * (s - m)) * (1.0 + 3.4e-16) + 1.0e-300; */
+    /*@ assert dot_up2: dot <= best * (s * (s - m)) * 0.9999991 + 1.0e-300; */
+    ratio_from_dot(best, s, m, dot, S, D, A, A1, x);
+}
+
+/* The lemma: a pair that the second test skips has a computed ratio of at most best. */
+/*@ requires ranges: 0.0 <= m <= 30.0 && 0.0 <= n2 <= 1.3e5 && s >= 0.0 && s * s == n2;
+    requires trusted: best == 0.0 || 1.0e-150 <= best <= 1.0e9;
+    requires r_is_abs(ap0, p0) && r_is_abs(ap1, p1) && r_is_abs(ap2, p2);
+    requires box: a >= ap0 && a >= ap1 && a >= ap2;
+    requires n2_rnd: r_rnd_abs(a0, p0 * p0) && r_rnd_abs(a1, p1 * p1) && r_rnd_abs(a2, p2 * p2) &&
+                     a0 >= 0.0 && a1 >= 0.0 && a2 >= 0.0 && r_rnd(an, a0 + a1) && r_rnd(n2, an + a2);
+    requires contact_rnd: r_outside_contact_rnd(m, e2, c, cm, cc, contact2, n2);
+    requires lo_rnd: c1 == r_c1 && k == r_k && r_rnd(k1, n2 * c1) && r_rnd(ka, k * a) &&
+                     r_rnd_abs(mk, m * ka) && r_rnd(lo, k1 - mk);
+    requires test_rnd: r_rnd_abs(Lc, c * dot) && r_rnd_abs(Rb, best * lo) && lo > 0.0 && Lc <= Rb;
+    requires signs: r_test_signs(best, Rb, dot, Lc);
+    requires ratio_rnd: r_ratio_rnd(dot, m, s, S, D, A1, A, Q, best);
+    assigns \nothing;
+    ensures ratio: r_orb_ratio_f(n2, S, A, D, Q, Qr, vv) <= best;
+ */
+static void orb_box_rounded(double p0, double p1, double p2, double ap0, double ap1, double ap2,
+                            double a, double a0, double a1, double a2, double an, double m,
+                            double n2, double s, double best, double e2, double c, double cm,
+                            double cc, double contact2, double c1, double k, double k1,
+                            double ka, double mk, double lo, double dot, double Lc, double Rb,
+                            double S, double D, double A1, double A, double Q, double Qr,
+                            double vv)
+{
+    contact_rounded(m, e2, c, cm, cc, contact2, n2, s);
+    /*@ assert s_cap: s <= 361.0 && s >= 1.9999e-6; */
+    distance_lower(s, m, S, D);
+    box_norm(p0, p1, p2, ap0, ap1, ap2, a, a0, a1, a2, an, n2, s);
+    box_lo_upper(c1, k, m, a, s, n2, k1, ka, mk, lo);
+    /*@ assert not_contact: n2 > 0.0 && S >= 1.0e-6 && D >= 1.0e-6; */
+    if ((A > 0.0) && (best > 0.0)) {
+        /*@ assert a1_pos: A1 > 0.0 && dot > 0.0; */
+        dot_from_test(c, dot, best, lo, Lc, Rb);
+        box_ratio_le(best, s, m, n2, lo, dot, S, D, A, A1, dot / S);
+    }
+    /*@ assert zero_best: best == 0.0 ==> A <= 0.0; */
+}
+
+/* ---- scan_window's box and seed tests -------------------------------------------------------- *
+ * For the window of robot point r and a keypoint h of margin m, every sample i inside the
+ * samples' bounding box [lo, hi]:
+ *   g2 = the rounded squared gap of xh to the box; each operation is monotone and each gap
+ *        component is at most |fl(s_ij - xh_j)|, so g2 <= n2_i, the rounded squared distance
+ *        of every sample (mono, applied along both computations: hypothesis box_mono)
+ *   alpha_sum (pg_step)                 Sf = fl(...fl(fl(0 + alpha_0) + alpha_1)... + alpha_n)
+ *   (alpha_sum * (1 + 2e-6)) / psi      q = fl(fl(Sf c2) / b): b = e.psi (> alpha_sum 1e-9), or
+ *                                       b = max(seed_psi, 1e-100) for the seed's test
+ *   quota + m, squared                  R = fl(q + m), RR = fl(R R)
+ *   g2 * (1 - 3e-6)                     gc = fl(g2 c3); skipped when R >= PG_TINY and gc >= RR
+ *   surface_distance, psi_term          S_i = fl(sqrt(n2_i)), d_i = max(fl(S_i - m), 1e-6),
+ *                                       T_i = fl(alpha_i / d_i)
+ *   pg_window_psi                       P_0 = 0, P_{i+1} = fl(P_i + T_i) (the blocks add their
+ *                                       terms in sample order: the same sums)
+ * The skipped keypoint's psi P_n is then below b. Precondition beyond the checks: Sf >= 1e-90,
+ * i.e. weights whose sum is far from the subnormal range (pg_check_window accepts any positive
+ * sum; below it the slack 2e-6 of the quotient no longer survives its rounding, and the seed's
+ * floor 1e-100 is not below every psi). */
+
+/*@ logic real r_c3 = 0.999997000000000024755308913881890475749969482421875;
+    // the test passed: fl(g2 c3) >= fl(R R) for R = fl(q + m) >= PG_TINY
+    predicate r_box_test_rnd(real c3, real R, real q, real m, real gc, real g2, real RR) =
+      c3 == r_c3 && r_rnd(R, q + m) && R >= 1.0e-150 && R <= 1.0e10 &&
+      r_rnd(gc, g2 * c3) && r_rnd(RR, R * R) && gc >= RR;
+    // each sample's doubles: n2 >= g2 (box_mono), S = fl(sqrt(n2)), D = fl(S - m) (mono at q),
+    // d = max(D, 1e-6), the term max(fl(alpha / d), 0)
+    predicate r_samples_rnd{L}(double *alpha, double *t, double *n2s, double *ss, double *Ss,
+                               double *Ds, double *ds, integer n, real m, real q, real g2) =
+      \forall integer k; 0 <= k < n ==>
+        n2s[k] >= g2 && ss[k] >= 0.0 && ss[k] * ss[k] == n2s[k] && r_rnd_abs(Ss[k], ss[k]) &&
+        (Ss[k] - m >= q ==> Ds[k] >= q) && ds[k] == (Ds[k] < 1.0e-6 ? 1.0e-6 : Ds[k]) &&
+        t[k] >= 0.0 && (t[k] == 0.0 || r_rnd_abs(t[k], alpha[k] / ds[k]));
+ */
+
+/* The box test's square: S = fl(sqrt(n2)) > q + m for a sample with n2 >= g2. */
+/*@ requires c3 == r_c3 && r_rnd(R, x) && R >= 1.0e-150 && R <= 1.0e10;
+    requires r_rnd(gc, g2 * c3) && r_rnd(RR, R * R) && gc >= RR;
+    requires n2 >= g2 && s >= 0.0 && s * s == n2 && r_rnd_abs(S, s);
+    assigns \nothing;
+    ensures S > x;
+ */
+static void root_beyond_box(double c3, double x, double R, double g2, double gc, double RR,
+                            double n2, double s, double S)
+{
+    rnd_pos(R, x);
+    /*@ assert x_lo: R <= x * (1.0 + r_u); */
+    /*@ assert rr_lo: RR >= (R * R) * (1.0 - r_u); */
+    /*@ assert gc_up: gc <= (g2 * c3) * (1.0 + r_u); */
+    /*@ assert g2_lo: g2 * c3 >= (R * R) * (1.0 - 2.3e-16); */
+    /*@ assert n2_lo: n2 >= (R * (1.0 + 1.4e-6)) * (R * (1.0 + 1.4e-6)); */
+    sq_le(R * (1.0 + 1.4e-6), s);
+    /*@ assert s_lo: s >= R * (1.0 + 1.4e-6); */
+    /*@ assert S_lo: S >= R * (1.0 + 1.39e-6); */
+}
+
+/* A term over a distance of at least q: psi_term's max(fl(alpha / d), 0). */
+/*@ requires q > 0.0 && d >= q && alpha >= 0.0 && t >= 0.0 && (t == 0.0 || r_rnd_abs(t, alpha / d));
+    assigns \nothing;
+    ensures t <= (alpha / q) * (1.0 + r_u) + r_eta;
+ */
+static void term_upper(double q, double d, double alpha, double t)
+{
+    /*@ assert le: alpha / d <= alpha / q; */
+    /*@ assert nonneg: alpha / d >= 0.0; */
+}
+
+/* One step of psi's sum: the bound grows by one term and one rounding. */
+/*@ requires q > 0.0 && a >= 0.0 && al >= 0.0 && pi >= 0.0 && ti >= 0.0 && i <= 64;
+    requires pi <= (a / q) * (1.0 + 2.0 * r_u * (i + 1)) + 2.0 * i * r_eta;
+    requires ti <= (al / q) * (1.0 + r_u) + r_eta;
+    requires r_rnd(pn, pi + ti);
+    assigns \nothing;
+    ensures pn >= 0.0;
+    ensures pn <= ((a + al) / q) * (1.0 + 2.0 * r_u * (i + 2)) + 2.0 * (i + 1) * r_eta;
+ */
+static void sum_step(double pi, double ti, double pn, double a, double al, double q, unsigned i)
+{
+    /*@ assert quot: (a + al) / q == a / q + al / q && a / q >= 0.0 && al / q >= 0.0; */
+    /*@ assert s_up: pi + ti <= (a / q + al / q) * (1.0 + 2.0 * r_u * (i + 1)) + (2.0 * i + 1.0) * r_eta; */
+    /*@ assert r_up: pn <= (pi + ti) * (1.0 + r_u); */
+    /*@ assert k: (1.0 + 2.0 * r_u * (i + 1)) * (1.0 + r_u) <= 1.0 + 2.0 * r_u * (i + 2); */
+    /*@ assert e: (2.0 * i + 1.0) * r_eta * (1.0 + r_u) <= 2.0 * (i + 1) * r_eta; */
+    /*@ assert x_pos: (a + al) / q >= 0.0; */
+    /*@ assert r_up2: pn <= ((a + al) / q) * ((1.0 + 2.0 * r_u * (i + 1)) * (1.0 + r_u)) +
+                           (2.0 * i + 1.0) * r_eta * (1.0 + r_u); */
+    /*@ assert m: ((a + al) / q) * ((1.0 + 2.0 * r_u * (i + 1)) * (1.0 + r_u)) <=
+                  ((a + al) / q) * (1.0 + 2.0 * r_u * (i + 2)); */
+}
+
+/* One step of alpha_sum: it keeps 1 - u per addition of its exact value. */
+/*@ requires a >= 0.0 && al >= 0.0 && si >= 0.0 && i <= 64;
+    requires si >= a * (1.0 - r_u * i) && r_rnd(sn, si + al);
+    assigns \nothing;
+    ensures sn >= 0.0 && sn >= (a + al) * (1.0 - r_u * (i + 1));
+ */
+static void add_step(double si, double al, double sn, double a, unsigned i)
+{
+    /*@ assert lo: sn >= (si + al) * (1.0 - r_u); */
+    /*@ assert k: (a * (1.0 - r_u * i) + al) * (1.0 - r_u) >= (a + al) * (1.0 - r_u * (i + 1)); */
+}
+
+/* The rounded sums: P_n (psi) and Q_n (alpha_sum) against the exact sum of the weights out[0]. */
+/*@ requires 1 <= n <= 65 && q > 0.0;
+    requires \valid_read(alpha + (0 .. n - 1)) && \valid_read(t + (0 .. n - 1)) &&
+             \valid_read(p + (0 .. n)) && \valid_read(sq + (0 .. n)) && \valid(out + (0 .. 0));
+    requires \separated(out + (0 .. 0), alpha + (0 .. n - 1), t + (0 .. n - 1), p + (0 .. n), sq + (0 .. n));
+    requires p[0] == 0.0 && sq[0] == 0.0;
+    requires terms: \forall integer k; 0 <= k < n ==> alpha[k] >= 0.0 && t[k] >= 0.0 &&
+               t[k] <= (alpha[k] / q) * (1.0 + r_u) + r_eta;
+    requires sums: \forall integer k; 0 <= k < n ==>
+               r_rnd(p[k + 1], p[k] + t[k]) && r_rnd(sq[k + 1], sq[k] + alpha[k]);
+    assigns out[0];
+    ensures out[0] >= 0.0;
+    ensures psi: p[n] <= (out[0] / q) * (1.0 + 2.0 * r_u * (n + 1)) + 2.0 * n * r_eta;
+    ensures alpha_sum: sq[n] >= out[0] * (1.0 - r_u * n);
+ */
+static void window_sums(const double alpha[], const double t[], const double p[],
+                        const double sq[], unsigned n, double q, double out[1])
+{
+    double a = 0.0;
+    unsigned i;
+    /*@ loop invariant 0 <= i <= n;
+        loop invariant a >= 0.0 && p[i] >= 0.0 && sq[i] >= 0.0;
+        loop invariant p[i] <= (a / q) * (1.0 + 2.0 * r_u * (i + 1)) + 2.0 * i * r_eta;
+        loop invariant sq[i] >= a * (1.0 - r_u * i);
+        loop assigns i, a;
+        loop variant n - i;
+     */
+    for (i = 0u; i < n; ++i) {
+        sum_step(p[i], t[i], p[i + 1], a, alpha[i], q, i);
+        add_step(sq[i], alpha[i], sq[i + 1], a, i);
+        a += alpha[i];
+    }
+    out[0] = a;
+}
+
+/*@ requires a > 0.0;
+    assigns \nothing;
+    ensures (v / a) * a == v;
+ */
+static void quot_mul(double v, double a) {}
+
+/*@ requires x >= 0.0 && k1 <= k2;
+    assigns \nothing;
+    ensures x * k1 <= x * k2;
+ */
+static void mul_mono(double x, double k1, double k2) {}
+
+/*@ requires q > 0.0 && x * q <= y * q;
+    assigns \nothing;
+    ensures x <= y;
+ */
+static void div_le(double x, double q, double y) {}
+
+/* The quotient's slack covers the sums: P_n < b. */
+/*@ requires 1 <= n <= 65 && a >= 0.0 && b >= 1.0e-100 && b <= 1.0e20 && u == r_u;
+    requires sf >= 1.0e-90 && sf <= 1.0e8 && sf >= a * (1.0 - r_u * n);
+    requires c2 == r_c2 && r_rnd(qn, sf * c2) && r_rnd(q, x) && x * b == qn;
+    requires pn <= (a / q) * (1.0 + 2.0 * r_u * (n + 1)) + 2.0 * n * r_eta;
+    assigns \nothing;
+    ensures q > 0.0 && pn < b;
+ */
+static void window_final(double a, double sf, double b, double c2, double qn, double x, double q,
+                         double pn, unsigned n, double u)
+{
+    /*@ assert qn_lo: qn >= sf * c2 * (1.0 - r_u) && qn > 0.0; */
+    /*@ assert x_pos: x > 0.0 && x >= 1.0e-111; */
+    /*@ assert q_lo: q >= x * (1.0 - r_u) && q > 0.0; */
+    /*@ assert qb: q * b >= sf * (1.0 + 1.99e-6); */
+    mul_mono(a, u * n, 65.0 * u);
+    /*@ assert a_up: a * (1.0 - 65.0 * r_u) <= sf; */
+    /*@ assert a_up2: a <= sf * (1.0 + 7.3e-15); */
+    mul_mono(a, 1.0 + 2.0 * u * (n + 1), 1.0 + 132.0 * u);
+    /*@ assert ab: a * (1.0 + 2.0 * r_u * (n + 1)) <= sf * (1.0 + 2.3e-14); */
+    quot_mul(a, q);
+    /*@ assert aq_q: ((a / q) * (1.0 + 2.0 * r_u * (n + 1))) * q == ((a / q) * q) * (1.0 + 2.0 * r_u * (n + 1)); */
+    /*@ assert bq: sf * (1.0 + 2.3e-14) <= (b * (1.0 - 1.9e-6)) * q; */
+    div_le((a / q) * (1.0 + 2.0 * u * (n + 1)), q, b * (1.0 - 1.9e-6));
+    /*@ assert aq: (a / q) * (1.0 + 2.0 * r_u * (n + 1)) <= b * (1.0 - 1.9e-6); */
+    /*@ assert tiny: 2.0 * n * r_eta <= b * 1.0e-7; */
+}
+
+/* The quota is positive. */
+/*@ requires sf >= 1.0e-90 && 1.0e-100 <= b <= 1.0e20 && c2 == r_c2;
+    requires r_rnd(qn, sf * c2) && r_rnd(q, x) && x * b == qn;
+    assigns \nothing;
+    ensures q > 0.0;
+ */
+static void window_final_q(double sf, double b, double c2, double qn, double x, double q)
+{
+    /*@ assert qn_pos: qn > 0.0 && x > 0.0; */
+}
+
+/* Every sample of the skipped keypoint is at least q away, and its term at most alpha / q. */
+/*@ requires count: 2 <= n <= 65 && 0.0 <= m <= 30.0 && q > 0.0;
+    requires \valid_read(alpha + (0 .. n - 1)) && \valid_read(t + (0 .. n - 1)) &&
+             \valid_read(n2s + (0 .. n - 1)) && \valid_read(ss + (0 .. n - 1)) &&
+             \valid_read(Ss + (0 .. n - 1)) && \valid_read(Ds + (0 .. n - 1)) &&
+             \valid_read(ds + (0 .. n - 1));
+    requires weights: \forall integer k; 0 <= k < n ==> 0.0 <= alpha[k] <= 1.0e6;
+    requires test_rnd: r_box_test_rnd(c3, R, q, m, gc, g2, RR);
+    requires samples: r_samples_rnd(alpha, t, n2s, ss, Ss, Ds, ds, n, m, q, g2);
+    assigns \nothing;
+    ensures far: \forall integer k; 0 <= k < n ==> ds[k] >= q;
+    ensures terms: \forall integer k; 0 <= k < n ==>
+              alpha[k] >= 0.0 && t[k] >= 0.0 && t[k] <= (alpha[k] / q) * (1.0 + r_u) + r_eta;
+ */
+static void window_samples(const double alpha[], const double t[], const double n2s[],
+                           const double ss[], const double Ss[], const double Ds[],
+                           const double ds[], unsigned n, double m, double q, double c3,
+                           double R, double g2, double gc, double RR)
+{
+    unsigned i;
+    /*@ loop invariant 0 <= i <= n;
+        loop invariant far: \forall integer k; 0 <= k < i ==> ds[k] >= q;
+        loop invariant terms: \forall integer k; 0 <= k < i ==>
+          alpha[k] >= 0.0 && t[k] >= 0.0 && t[k] <= (alpha[k] / q) * (1.0 + r_u) + r_eta;
+        loop assigns i;
+        loop variant n - i;
+     */
+    for (i = 0u; i < n; ++i) {
+        root_beyond_box(c3, q + m, R, g2, gc, RR, n2s[i], ss[i], Ss[i]);
+        /*@ assert far: Ss[i] - m >= q && Ds[i] >= q && ds[i] >= q; */
+        term_upper(q, ds[i], alpha[i], t[i]);
+    }
+}
+
+/* The lemma: every sample of a keypoint that the box test (or the seed's) skips is at least q
+ * away, and its psi P_n is below b. */
+/*@ requires count: 2 <= n <= 65 && 0.0 <= m <= 30.0;
+    requires \valid_read(alpha + (0 .. n - 1)) && \valid_read(t + (0 .. n - 1)) &&
+             \valid_read(p + (0 .. n)) && \valid_read(sq + (0 .. n)) && \valid(out + (0 .. 0)) &&
+             \valid_read(n2s + (0 .. n - 1)) && \valid_read(ss + (0 .. n - 1)) &&
+             \valid_read(Ss + (0 .. n - 1)) && \valid_read(Ds + (0 .. n - 1)) &&
+             \valid_read(ds + (0 .. n - 1));
+    requires \separated(out + (0 .. 0), alpha + (0 .. n - 1), t + (0 .. n - 1), p + (0 .. n),
+                        sq + (0 .. n), n2s + (0 .. n - 1), ss + (0 .. n - 1), Ss + (0 .. n - 1),
+                        Ds + (0 .. n - 1), ds + (0 .. n - 1));
+    requires weights: \forall integer k; 0 <= k < n ==> 0.0 <= alpha[k] <= 1.0e6;
+    requires alpha_sum: p[0] == 0.0 && sq[0] == 0.0 && 1.0e-90 <= sq[n] <= 1.0e8;
+    requires unit: u == r_u;
+    requires quota_rnd: c2 == r_c2 && 1.0e-100 <= b <= 1.0e20 && r_rnd(qn, sq[n] * c2) &&
+                        r_rnd(q, qn / b);
+    requires test_rnd: r_box_test_rnd(c3, R, q, m, gc, g2, RR);
+    requires samples: r_samples_rnd(alpha, t, n2s, ss, Ss, Ds, ds, n, m, q, g2);
+    requires sums: \forall integer k; 0 <= k < n ==>
+               r_rnd(p[k + 1], p[k] + t[k]) && r_rnd(sq[k + 1], sq[k] + alpha[k]);
+    assigns out[0];
+    ensures far: \forall integer k; 0 <= k < n ==> ds[k] >= q;
+    ensures psi: p[n] < b;
+ */
+static void window_skip_rounded(const double alpha[], const double t[], const double p[],
+                                const double sq[], const double n2s[], const double ss[],
+                                const double Ss[], const double Ds[], const double ds[],
+                                unsigned n, double m, double b, double c2, double qn, double q,
+                                double c3, double R, double g2, double gc, double RR, double u,
+                                double out[1])
+{
+    window_final_q(sq[n], b, c2, qn, qn / b, q);
+    window_samples(alpha, t, n2s, ss, Ss, Ds, ds, n, m, q, c3, R, g2, gc, RR);
+    window_sums(alpha, t, p, sq, n, q, out);
+    window_final(out[0], sq[n], b, c2, qn, qn / b, q, p[n], n, u);
+}
