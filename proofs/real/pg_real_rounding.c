@@ -753,11 +753,11 @@ static void orb_box_rounded(double p0, double p1, double p2, double ap0, double 
  *        of every sample (mono, applied along both computations: hypothesis box_mono)
  *   alpha_sum (pg_step)                 Sf = fl(...fl(fl(0 + alpha_0) + alpha_1)... + alpha_n)
  *   (alpha_sum * (1 + 2e-6)) / psi      q = fl(fl(Sf c2) / b): b = e.psi (> alpha_sum 1e-9), or
- *                                       b = max(seed_psi, 1e-100) for the seed's test
+ *                                       b = max(seed_psi, 1e-100) for the seed's (R >= 1e-6 there)
  *   quota + m, squared                  R = fl(q + m), RR = fl(R R)
- *   g2 * (1 - 3e-6)                     gc = fl(g2 c3); skipped when R >= PG_TINY and gc >= RR
+ *   g2 * (1 - 3e-6)                     gc = fl(g2 c3); skipped when gc >= RR (and R >= PG_TINY)
  *   surface_distance, psi_term          S_i = fl(sqrt(n2_i)), d_i = max(fl(S_i - m), 1e-6),
- *                                       T_i = fl(alpha_i / d_i)
+ *                                       T_i = max(fl(alpha_i / d_i), 0)
  *   pg_window_psi                       P_0 = 0, P_{i+1} = fl(P_i + T_i) (the blocks add their
  *                                       terms in sample order: the same sums)
  * The skipped keypoint's psi P_n is then below b. Precondition beyond the checks: Sf >= 1e-90,
