@@ -13,9 +13,10 @@
 #   make proofs-wp-real-skips   the scan's skip tests sound on the real-number model (orb,
 #                     distance, SSM reach, far2, window box and seed); and broken copies not
 #                     proved -> proofs/results/wp_real_skips.json (not float evidence)
-#   make proofs-wp-real-rounding  the scan's distance skip tests on IEEE doubles, each
-#                     operation's rounding stated as a hypothesis (real-number model, rounding
-#                     modelled); and broken copies not proved -> proofs/results/wp_real_rounding.json
+#   make proofs-wp-real-rounding  the scan's skip tests (orb, distance, far2, window box and
+#                     seed) on IEEE doubles, each operation's rounding stated as a hypothesis
+#                     (real-number model, rounding modelled); and broken copies not proved
+#                     -> proofs/results/wp_real_rounding.json
 #   make proofs-wp-real  the same contracts on the real-number model (rounding ignored: never
 #                     float evidence) -> build/frama (not gated, not in PROOF_TARGETS)
 #
