@@ -921,7 +921,8 @@ def config_cases() -> list[Case]:
         add(f"window_n_{j}", d.replace(window_n=n, alpha=[1.0] * ref.MAX_SAMPLES))
     for j, alpha in enumerate(([0.0] * 4, [1.0, -1.0, 1.0, 1.0], [1.0, 1.0, 1.0, NAN],
                                [1.0, 1.0, 1.0, 1e6], [1.0, 1.0, 1.0, 1.5e6],
-                               [0.0, 0.0, 0.0, 1e-300])):
+                               [0.0, 0.0, 0.0, 1e-300], [0.0, 0.0, 0.0, ref.ALPHA_MIN],
+                               [0.999e-6] * 4)):
         add(f"alpha_{j}", d.replace(alpha=alpha + [0.0] * (ref.MAX_SAMPLES - 4)))
     add("alpha_unused_slots_ignored", d.replace(alpha=[1.0] * 4 + [NAN] * (ref.MAX_SAMPLES - 4)))
     add("beta_both_zero", d.replace(beta_io=0.0, beta_pw=0.0))

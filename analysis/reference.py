@@ -56,6 +56,7 @@ __all__ = [
 MIN_DISTANCE = 1.0e-6      # [m] distances below this count as contact
 ORB_RATIO_MAX = 1.0e9      # [1/s] orb ratio of a contact
 KAPPA_MIN = 1.0e-3         # [s] smallest kappa_in, kappa_out (0.5 / KAPPA_MIN < ORB_RATIO_MAX)
+ALPHA_MIN = 1.0e-6         # the largest window weight is at least this
 NO_DISTANCE = 1.0e9        # [m] min_distance reported when there is no keypoint
 LIMIT_POSITION = 100.0     # [m] |coordinate| of any position
 LIMIT_SPEED = 100.0        # [m/s] |component| of any velocity
@@ -480,7 +481,7 @@ def config_validate(cfg: Config) -> str:
     if not _in_range(cfg.window_delta, 0.0, 1.0):
         return "PG_ERR_CFG_WINDOW_DELTA"
     a = cfg.alpha[: cfg.window_n + 1]
-    if any(not _in_range(ai, 0.0, 1e6) for ai in a) or all(ai == 0.0 for ai in a):
+    if any(not _in_range(ai, 0.0, 1e6) for ai in a) or not any(ai >= ALPHA_MIN for ai in a):
         return "PG_ERR_CFG_ALPHA"
     if not _in_range(cfg.r_in_h, MIN_DISTANCE, 100.0):
         return "PG_ERR_CFG_R_IN"

@@ -130,29 +130,29 @@ PgStatus pg_check_kappa(double kappa_in, double kappa_out)
 PgStatus pg_check_window(const double alpha[], uint32_t n_samples, double r_in, double r_out)
 {
     PgStatus st = PG_OK;
-    double sum = 0.0;
+    int some = 0;
     uint32_t i;
     if ((n_samples < 2u) || (n_samples > PG_MAX_SAMPLES)) {
         return PG_ERR_CFG_WINDOW_N;
     }
-    /* weights alpha_0 .. alpha_n: each in [0, 1e6], not all zero */
+    /* weights alpha_0 .. alpha_n: each in [0, 1e6], one at least PG_ALPHA_MIN */
     /*@ loop invariant idx: 0 <= i <= n_samples;
         loop invariant codes: st == PG_OK || st == PG_ERR_CFG_ALPHA;
         loop invariant each: st == PG_OK <==>
           (\forall integer j; 0 <= j < i ==> pg_in(alpha[j], (double)0.0, (double)1.0e6));
-        loop invariant sum_sign: \le_double((double)0.0, sum);
-        loop invariant sum_some: st == PG_OK ==> (\lt_double((double)0.0, sum) <==> pg_alpha_some(alpha, i));
-        loop assigns i, st, sum;
+        loop invariant some: some != 0 <==> pg_alpha_some(alpha, i);
+        loop assigns i, st, some;
         loop variant n_samples - i;
      */
     for (i = 0u; i < n_samples; ++i) {
         if (in_range(alpha[i], 0.0, 1.0e6) == 0) {
             st = PG_ERR_CFG_ALPHA;
-        } else {
-            sum += alpha[i];
+        }
+        if (alpha[i] >= PG_ALPHA_MIN) {
+            some = 1;
         }
     }
-    if ((st == PG_OK) && (sum <= 0.0)) {
+    if ((st == PG_OK) && (some == 0)) {
         st = PG_ERR_CFG_ALPHA;
     }
     if (st != PG_OK) {

@@ -352,6 +352,7 @@ static PgReach point_reach(const PgConfig* cfg, double margin_max, PgPoint pt, P
                            PgReach th)
 {
     PgReach t = th;
+    double base;
     double w;
     t.reach = ps.min_distance;
     if (ps.pair_rsz.robot < 0) {
@@ -373,8 +374,14 @@ static PgReach point_reach(const PgConfig* cfg, double margin_max, PgPoint pt, P
     } else {
         /* the best is unchanged: so is its reach */
     }
-    w = (pg_max(t.reach, t.orb_reach) + margin_max) * (1.0 + PG_SLACK);
+    base = pg_max(t.reach, t.orb_reach) + margin_max;
+    w = base * (1.0 + PG_SLACK);
     t.far2 = w * w;
+    if ((base > 0.0) && (base < PG_TINY)) {
+        /* the square would leave the normal range (as in maybe_closer): skip no checked pair,
+         * whose squared distance is at most 3 (2 PG_LIMIT_POSITION)^2 = 1.2e5 */
+        t.far2 = 1.0e9;
+    }
     return t;
 }
 

@@ -182,7 +182,6 @@ PgStatus pg_window_pair(const double samples[][3], uint32_t n_samples, const dou
         loop invariant ok: st == PG_OK <==>
           (pg_pair_ok(xh, \null, \null, margin) && pg_samples_ok(samples, i));
         loop invariant sum_sign: \le_double((double)0.0, alpha_sum);
-        loop invariant sum_some: \lt_double((double)0.0, alpha_sum) <==> pg_alpha_some(alpha, i);
         loop assigns i, st, alpha_sum;
         loop variant n_samples - i;
      */

@@ -96,9 +96,9 @@ extern double fabs(double x);
     pg_in(kout, (double)PG_KAPPA_MIN, (double)1.0e3) && \le_double(kin, kout) &&
     pg_orb_thresholds_ok(kin, kout);
 
-  // some weight alpha_i, i < n, is positive
+  // some weight alpha_i, i < n, is at least PG_ALPHA_MIN
   predicate pg_alpha_some(double *alpha, integer n) =
-    \exists integer i; 0 <= i < n && \lt_double((double)0.0, alpha[i]);
+    \exists integer i; 0 <= i < n && \le_double((double)PG_ALPHA_MIN, alpha[i]);
 
   predicate pg_alpha_ok(double *alpha, integer n) =
     (\forall integer i; 0 <= i < n ==> pg_in(alpha[i], (double)0.0, (double)1.0e6)) &&

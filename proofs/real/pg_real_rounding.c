@@ -23,7 +23,8 @@
  * extreme it was tested against, had it been evaluated):
  *   maybe_closer_rounded  maybe_closer returning 0: the pair's rounded surface distance
  *                         fl(fl(sqrt(n2)) - m), and pair_distance's clamp of it, are >= t;
- *   far_rounded           the far2 test: the same distance >= max(reach, orb_reach);
+ *   far_rounded           the far2 test: the same distance >= max(reach, orb_reach) (below
+ *                         PG_TINY point_reach sets far2 = 1e9, beyond every checked pair);
  *   orb_reach_rounded     a pair at rounded distance >= orb_reach has pg_orb_ratio's rounded
  *                         value (every branch, r_orb_ratio_f) <= the best it was computed for;
  *   orb_sum_rounded, orb_box_rounded
@@ -36,12 +37,9 @@
  * the window. NOT proved: ssm_reach in doubles (the SSM limit's square root and quotients), the
  * scan's bookkeeping that chains these per-pair facts into the extremes (WP proves on the float
  * model only what pg_step.c's contracts state), and the link between the hypotheses and the
- * source, which is by reading. Outside the preconditions, so not covered: the far2 test when
- * 0 < fl(T + mm) < 1e-150 (a robot point at rest, orb_reach 0, with a tiny reach: the squares
- * leave the normal range, and unlike maybe_closer point_reach does not refuse such a reach), and
- * the window's tests for weights whose sum is below 1e-90 (pg_check_window accepts any positive
- * sum; below it the quotient's slack does not survive its rounding). The same run checks that
- * broken copies are NOT proved (proofs/real/check_broken.py). */
+ * source, which is by reading. The window's quotient needs a weight sum far from underflow:
+ * alpha_sum_floor derives fl(sum) > 1e-90 from the validator's weight of at least PG_ALPHA_MIN.
+ * The same run checks that broken copies are NOT proved (proofs/real/check_broken.py). */
 
 /*@ // u = 2^-53, binary64's unit roundoff, and the double (1.0 + PG_SLACK), exactly
     logic real r_u = 1.1102230246251565404236316680908203125e-16;
@@ -169,18 +167,19 @@ static void maybe_closer_rounded(double t, double m, double n2, double R, double
 }
 
 /* ---- scan_point's far2 ----------------------------------------------------------------------- *
- *   pg_max(t.reach, t.orb_reach) + margin_max     B = fl(T + mm), T the double max (a threshold
- *                                                 maybe_closer then tests against, or reach)
- *   (.) * (1.0 + PG_SLACK)                        W = fl(B r_c)
- *   t.far2 = w * w                                W2 = fl(W W)
+ *   base = pg_max(t.reach, t.orb_reach) + margin_max   B = fl(T + mm), T the double max (a
+ *                                                 threshold maybe_closer then tests against)
+ *   w = base * (1.0 + PG_SLACK)                   W = fl(B r_c)
+ *   t.far2 = w * w                                W2 = fl(W W)          (when B >= PG_TINY)
+ *   t.far2 = 1.0e9 if 0 < base < PG_TINY          W2 = 1e9 (the squares would leave the range)
  *   the pair is skipped when n2 > far2 (and it has no SSM constants of its own)
  * for a keypoint of margin m <= margin_max = mm. */
 /*@ requires ranges: 0.0 <= m <= mm <= 1.0e3 && -1.0e9 <= t <= 1.0e9 && 0.0 <= n2 <= 1.3e5;
     requires base_rnd: r_rnd(B, t + mm);
-    requires not_tiny: B <= 0.0 || B >= 1.0e-150;
     requires slack: c == r_c;
     requires w_rnd: B >= 1.0e-150 ==> r_rnd(W, B * c);
     requires w2_rnd: B >= 1.0e-150 ==> r_rnd(W2, W * W);
+    requires tiny: (B > 0.0 && B < 1.0e-150) ==> W2 == 1.0e9;
     requires skipped: n2 > W2;
     requires root: s >= 0.0 && s * s == n2;
     requires s_rnd: r_rnd(S, s);
@@ -195,6 +194,8 @@ static void far_rounded(double t, double m, double mm, double n2, double B, doub
         rnd_nonpos_back(B, t + mm);
         /*@ assert t_le: t <= -mm; */
         /*@ assert s_nonneg: S >= 0.0; */
+    } else if (B < 1.0e-150) {
+        /*@ assert no_pair: n2 <= W2; */
     } else {
         root_beyond(t + mm, B, c, W, W2, n2, s, S);
         /*@ assert beyond: S - m > t; */
@@ -760,10 +761,10 @@ static void orb_box_rounded(double p0, double p1, double p2, double ap0, double 
  *                                       T_i = max(fl(alpha_i / d_i), 0)
  *   pg_window_psi                       P_0 = 0, P_{i+1} = fl(P_i + T_i) (the blocks add their
  *                                       terms in sample order: the same sums)
- * The skipped keypoint's psi P_n is then below b. Precondition beyond the checks: Sf >= 1e-90,
- * i.e. weights whose sum is far from the subnormal range (pg_check_window accepts any positive
- * sum; below it the slack 2e-6 of the quotient no longer survives its rounding, and the seed's
- * floor 1e-100 is not below every psi). */
+ * The skipped keypoint's psi P_n is then below b. Sf >= 1e-90 (alpha_sum_floor, from
+ * pg_check_window's weight of at least PG_ALPHA_MIN) keeps the sum far from the subnormal range,
+ * where the slack 2e-6 of the quotient would not survive its rounding and the seed's floor
+ * 1e-100 would not be below every psi. */
 
 /*@ logic real r_c3 = 0.999997000000000024755308913881890475749969482421875;
     // the test passed: fl(g2 c3) >= fl(R R) for R = fl(q + m) >= PG_TINY
@@ -845,6 +846,35 @@ static void add_step(double si, double al, double sn, double a, unsigned i)
 {
     /*@ assert lo: sn >= (si + al) * (1.0 - r_u); */
     /*@ assert k: (a * (1.0 - r_u * i) + al) * (1.0 - r_u) >= (a + al) * (1.0 - r_u * (i + 1)); */
+}
+
+/* The validator's floor (pg_check_window): a weight of at least PG_ALPHA_MIN, whose double is
+ * 1e-6 - 4.5e-23 >= 0.99e-6, keeps the rounded alpha_sum at least 0.99e-6 (1 - u n) > 1e-90. */
+/*@ predicate r_alpha_some(double *alpha, integer n) =
+      \exists integer j; 0 <= j < n && alpha[j] >= 0.99e-6;
+ */
+/*@ requires 1 <= n <= 65;
+    requires \valid_read(alpha + (0 .. n - 1)) && \valid_read(sq + (0 .. n));
+    requires weights: \forall integer k; 0 <= k < n ==> 0.0 <= alpha[k] <= 1.0e6;
+    requires some: r_alpha_some(alpha, n);
+    requires sums: sq[0] == 0.0 && \forall integer k; 0 <= k < n ==> r_rnd(sq[k + 1], sq[k] + alpha[k]);
+    assigns \nothing;
+    ensures floor: sq[n] >= 1.0e-90;
+ */
+static void alpha_sum_floor(const double alpha[], const double sq[], unsigned n)
+{
+    unsigned i;
+    /*@ loop invariant 0 <= i <= n;
+        loop invariant sq[i] >= 0.0;
+        loop invariant (\exists integer j; 0 <= j < i && alpha[j] >= 0.99e-6) ==>
+                       sq[i] >= 0.99e-6 * (1.0 - r_u * i);
+        loop assigns i;
+        loop variant n - i;
+     */
+    for (i = 0u; i < n; ++i) {
+        /*@ assert lo: sq[i + 1] >= (sq[i] + alpha[i]) * (1.0 - r_u); */
+        /*@ assert k: (0.99e-6 * (1.0 - r_u * i)) * (1.0 - r_u) >= 0.99e-6 * (1.0 - r_u * (i + 1)); */
+    }
 }
 
 /* The rounded sums: P_n (psi) and Q_n (alpha_sum) against the exact sum of the weights out[0]. */
@@ -985,7 +1015,8 @@ static void window_samples(const double alpha[], const double t[], const double 
                         sq + (0 .. n), n2s + (0 .. n - 1), ss + (0 .. n - 1), Ss + (0 .. n - 1),
                         Ds + (0 .. n - 1), ds + (0 .. n - 1));
     requires weights: \forall integer k; 0 <= k < n ==> 0.0 <= alpha[k] <= 1.0e6;
-    requires alpha_sum: p[0] == 0.0 && sq[0] == 0.0 && 1.0e-90 <= sq[n] <= 1.0e8;
+    requires alpha_some: r_alpha_some(alpha, n);
+    requires alpha_sum: p[0] == 0.0 && sq[0] == 0.0 && sq[n] <= 1.0e8;
     requires unit: u == r_u;
     requires quota_rnd: c2 == r_c2 && 1.0e-100 <= b <= 1.0e20 && r_rnd(qn, sq[n] * c2) &&
                         r_rnd(q, qn / b);
@@ -1004,6 +1035,8 @@ static void window_skip_rounded(const double alpha[], const double t[], const do
                                 double c3, double R, double g2, double gc, double RR, double u,
                                 double out[1])
 {
+    alpha_sum_floor(alpha, sq, n);
+    quot_mul(qn, b);
     window_final_q(sq[n], b, c2, qn, qn / b, q);
     window_samples(alpha, t, n2s, ss, Ss, Ds, ds, n, m, q, c3, R, g2, gc, RR);
     window_sums(alpha, t, p, sq, n, q, out);

@@ -131,6 +131,14 @@ static void each_parameter(void)
     pg_config_default(&cfg);
     cfg.alpha[2] = -1.0;
     TC_CHECK(pg_config_validate(&cfg) == PG_ERR_CFG_ALPHA, "negative alpha");
+    /* the largest weight must be at least PG_ALPHA_MIN; a weight beyond window_n is not read */
+    for (j = 0u; j <= cfg.window_n; ++j) {
+        cfg.alpha[j] = 0.9 * PG_ALPHA_MIN;
+    }
+    cfg.alpha[cfg.window_n + 1u] = 1.0;
+    TC_CHECK(pg_config_validate(&cfg) == PG_ERR_CFG_ALPHA, "every weight below PG_ALPHA_MIN");
+    cfg.alpha[cfg.window_n] = PG_ALPHA_MIN;
+    TC_CHECK(pg_config_validate(&cfg) == PG_OK, "one weight at PG_ALPHA_MIN");
     pg_config_default(&cfg);
     cfg.beta_io = 0.0;
     cfg.beta_pw = 0.0;

@@ -366,6 +366,17 @@ static void skipping_edges(void)
     TC_CHECK(tc_same(out.min_distance, -1.0e-200), "min_distance %.17g", out.min_distance);
     (void)tc_end();
 
+    tc_begin("step skipping: a far2 bound below PG_TINY skips no keypoint");
+    edge_tick(&cfg, &g_in, 1u, 3u);
+    g_in.human_pos[0][0] = 1.0e-155; /* reach 1e-155 for the resting point: far2 not trusted */
+    g_in.human_pos[1][1] = 2.0e-155;
+    g_in.human_pos[2][2] = 0.5e-155; /* the closest, after them */
+    TC_CHECK(pg_step(&cfg, &g_in, &out) == PG_OK, "status %s", pg_status_str(out.status));
+    check_plain_scan(&cfg, &g_in, &out);
+    TC_CHECK(out.min_distance > 0.0 && out.min_distance < 0.6e-155, "min_distance %.17g",
+             out.min_distance);
+    (void)tc_end();
+
     tc_begin("step skipping: an orb ratio below PG_TINY is never trusted");
     edge_tick(&cfg, &g_in, 2u, 2u);
     g_in.robot_vel[0][0] = 1.0e-160; /* approaching, ratio about 1e-160 */

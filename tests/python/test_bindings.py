@@ -103,8 +103,8 @@ def c_program(text: str) -> str:
     # constants
     caps = parse_defines(text, "PG_MAX_")
     obj("capacities", [(c, "%lu", f"(unsigned long){c}") for c in caps])
-    obj("limits", [(c, "%.17g", f"(double){c}") for c in
-                   parse_defines(text, "PG_LIMIT_") + ["PG_MIN_DISTANCE", "PG_ORB_RATIO_MAX"]])
+    guards = ["PG_MIN_DISTANCE", "PG_ORB_RATIO_MAX", "PG_ALPHA_MIN"]
+    obj("limits", [(c, "%.17g", f"(double){c}") for c in parse_defines(text, "PG_LIMIT_") + guards])
     obj("statuses", [(c, "[%d, \\\"%s\\\"]", f"(int){c}, pg_status_str({c})")
                      for c in enums["PgStatus"]])
     obj("faults", [(c, "[%lu, \\\"%s\\\"]", f"(unsigned long){c}, pg_fault_str({c})")
@@ -252,6 +252,10 @@ def test_reference_model_mirrors_c_defaults(c_facts: dict) -> None:
             assert list(got) == value
         else:
             assert got == value, name
+    # the limits by their names without PG_ (the model never reads PG_LIMIT_PHASE_RATE)
+    for name, value in c_facts["limits"].items():
+        if name != "PG_LIMIT_PHASE_RATE":
+            assert getattr(reference, name.removeprefix("PG_")) == value, name
 
 
 # ---- two tiers: core never raises, convenience raises ConfigError naming the argument -----
@@ -319,6 +323,8 @@ CORE_BAD_PARAMETERS = [
     (lambda: pg.impulse_orb_status(X, V, XH, 0.5, 1.5, source=-1), "PG_ERR_CFG_ORB_SOURCE"),
     (lambda: pg.prognosis_window_status(SAMPLES, XH_W, ALPHA, 0.2, 0.15), "PG_ERR_CFG_R_OUT"),
     (lambda: pg.prognosis_window_status(SAMPLES, XH_W, -ALPHA, 0.05, 0.15), "PG_ERR_CFG_ALPHA"),
+    (lambda: pg.prognosis_window_status(SAMPLES, XH_W, 1e-7 * ALPHA / ALPHA.max(), 0.05, 0.15),
+     "PG_ERR_CFG_ALPHA"),
     (lambda: pg.prognosis_window_status(SAMPLES, XH_W, ALPHA[:2], 0.05, 0.15),
      "PG_ERR_CFG_ALPHA"),
     (lambda: pg.fuse_status(0.2, 0.4, 0.0, 0.0), "PG_ERR_CFG_BETA_ZERO"),

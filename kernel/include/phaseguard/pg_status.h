@@ -17,7 +17,7 @@ typedef enum {
     PG_ERR_CFG_ORB_SOURCE,  /* orb_source not a PgOrbSource */
     PG_ERR_CFG_WINDOW_N,    /* window_n not in [1, PG_MAX_WINDOW] */
     PG_ERR_CFG_WINDOW_DELTA,/* window_delta not in [0, 1] */
-    PG_ERR_CFG_ALPHA,       /* a weight alpha_i negative, not finite, above 1e6, or all zero */
+    PG_ERR_CFG_ALPHA,       /* an alpha_i < 0, not finite or > 1e6, or none >= PG_ALPHA_MIN */
     PG_ERR_CFG_R_IN,        /* r_in_h not in [PG_MIN_DISTANCE, 100] m */
     PG_ERR_CFG_R_OUT,       /* r_out_h not in (0, 100] m or below r_in_h */
     PG_ERR_CFG_BETA,        /* beta_io or beta_pw negative, not finite, or above 1e6 */
