@@ -14,8 +14,8 @@
 #                     distance, SSM reach, far2, window box and seed); and broken copies not
 #                     proved -> proofs/results/wp_real_skips.json (not float evidence)
 #   make proofs-wp-real-rounding  the scan's skip tests (orb, distance, far2, window box and
-#                     seed) on IEEE doubles, each operation's rounding stated as a hypothesis
-#                     (real-number model, rounding modelled); and broken copies not proved
+#                     seed, SSM reach) on IEEE doubles, each operation's rounding stated as a
+#                     hypothesis (real-number model, rounding modelled); and broken copies not proved
 #                     -> proofs/results/wp_real_rounding.json
 #   make proofs-wp-real  the same contracts on the real-number model (rounding ignored: never
 #                     float evidence) -> build/frama (not gated, not in PROOF_TARGETS)
@@ -100,12 +100,15 @@ proofs-wp-real:
 	  --jobs $(PG_WP_JOBS) --wp-opts '$(PG_WP_COMMON)'
 
 # the real-number proofs of proofs/real/ (lemmas and lemma functions, never compiled): every goal
-# proved from the cache in seconds; the broken copies run without it (check_broken.py)
+# proved from the cache in seconds; the broken copies run without it (check_broken.py). First,
+# the kernel code they restate must be unchanged since its tables were last read
+# (model_sources.py: fingerprints in proofs/real/model_sources.json)
 PG_WP_REAL_OPTS := -wp -wp-prover $(PG_WP_PROVERS) -wp-timeout 10 -wp-par $(PG_WP_PAR)
 PG_WP_REAL_NOTE_rounding := every operation's IEEE-754 binary64 rounding stated as a hypothesis \
   (rel, mono; proofs/real/pg_real_rounding.c)
 proofs-wp-real-blends proofs-wp-real-skips proofs-wp-real-rounding: proofs-wp-real-%:
 	@mkdir -p $(PG_FC_BUILD)/real-$* proofs/results $(PG_WP_CACHE_DIR)
+	@$(PY) proofs/real/model_sources.py --check
 	@$(PY) proofs/wp/run_wp.py --frama-c $(FRAMAC) --out $(PG_FC_BUILD)/real-$* --model 'Typed+real' \
 	  --result proofs/results/wp_real_$*.json --cpp '' --sources proofs/real/pg_real_$*.c \
 	  --jobs 1 --standalone --model-note "$(PG_WP_REAL_NOTE_$*)" \

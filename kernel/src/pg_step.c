@@ -377,9 +377,10 @@ static PgReach point_reach(const PgConfig* cfg, double margin_max, PgPoint pt, P
     base = pg_max(t.reach, t.orb_reach) + margin_max;
     w = base * (1.0 + PG_SLACK);
     t.far2 = w * w;
-    if ((base > 0.0) && (base < PG_TINY)) {
+    if (base < PG_TINY) {
         /* the square would leave the normal range (as in maybe_closer): skip no checked pair,
-         * whose squared distance is at most 3 (2 PG_LIMIT_POSITION)^2 = 1.2e5 */
+         * whose squared distance is at most 3 (2 PG_LIMIT_POSITION)^2 = 1.2e5 (base >= 0: a
+         * resting point with a keypoint on it and no margins gives 0, which skips none either) */
         t.far2 = 1.0e9;
     }
     return t;

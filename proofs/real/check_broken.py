@@ -8,9 +8,11 @@ argument loses its offset; the orb's first skip test loses the factor 2 of |p| (
 (n2 - m^2) / 2; maybe_closer forgets the margin; ssm_reach aims below the speed it must
 allow; in the rounded model a slack factor taken as 1 (maybe_closer's, orb_reach's, the window
 box's), the orb tests' factor 2 or sqrt(3) weakened, the rounded distance not keeping the order of
-its exact value, far2's margin not the largest, psi's rounded sum without the growth of its
-error) and runs WP on the copy (on the
-falsified lemma function alone where it is one), without the
+its exact value, far2's margin not the largest, far2 squared below PG_TINY, the weights' floor
+as any positive weight, psi's rounded sum without the growth of its error, ssm_reach's speed
+without its allowance E, a keypoint a little inside ssm_reach, the SSM gamma's or root's rounding
+not monotone) and runs WP on the copy (on the falsified lemma function alone where it is one),
+without the
 cache: the goals of the lemma or function the change falsifies first must not all be proved
 (WP assumes every earlier lemma and every callee's contract, proved or not, so a later goal
 may still be proved from the broken one). The result file's "ok" becomes false otherwise.
@@ -63,7 +65,8 @@ CASES = {
          "requires d_mono: S - m >= t ==> D >= t - 1.0e-300;", "maybe_closer_rounded_"),
         ("far2 squared below PG_TINY (point_reach without its guard: a subnormal square)",
          "requires tiny: (B > 0.0 && B < 1.0e-150) ==> W2 == 1.0e9;",
-         "requires tiny: (B > 0.0 && B < 1.0e-150) ==> r_rnd_abs(W2, (B * c) * (B * c));",
+         "requires tiny: (B > 0.0 && B < 1.0e-150) ==> "
+         "W2 >= (B * c) * (B * c) * (1.0 - r_u) - 1.0e-323;",
          "far_rounded_"),
         ("the weights' floor as any positive weight (pg_check_window before PG_ALPHA_MIN)",
          "\\exists integer j; 0 <= j < n && alpha[j] >= 0.99e-6;",
@@ -85,6 +88,16 @@ CASES = {
         ("the window's box test without its slack (1 - 3 PG_SLACK as 1.0)",
          "logic real r_c3 = 0.999997000000000024755308913881890475749969482421875;",
          "logic real r_c3 = 1.0;", "root_beyond_box_"),
+        ("ssm_reach's speed without its rounding allowance E = 1e-9 (a b + a + 701)",
+         "r_rnd(v, p2 + e)", "r_rnd(v, p2 + 0.0 * e)", "ssm_speed_rounded_"),
+        ("a shared-SSM keypoint a little inside ssm_reach (d >= 0.999 R)",
+         "requires beyond: d >= R;", "requires beyond: d >= 0.999 * R;", "ssm_reach_rounded_"),
+        ("the SSM gamma's last rounding not monotone",
+         "requires g_mono: 1.0 - q <= best ==> g1 <= best;",
+         "requires g_mono: 1.0 - q <= best ==> g1 <= best + 1.0e-300;", "ssm_gamma_rounded_"),
+        ("pg_ssm_speed_limit's rounded root not monotone",
+         "requires rt_mono: x1 <= x2 ==> rt1 <= rt2;",
+         "requires rt_mono: x2 <= x1 ==> rt1 <= rt2;", "ssm_limit_monotone_rounded_"),
         ("psi's rounded sum without the growth of its error",
          "    ensures pn <= ((a + al) / q) * (1.0 + 2.0 * r_u * (i + 2)) + 2.0 * (i + 1) * r_eta;",
          "    ensures pn <= ((a + al) / q) * (1.0 + 2.0 * r_u * (i + 1)) + 2.0 * (i + 1) * r_eta;",
@@ -103,7 +116,9 @@ def run_case(frama_c: str, source: Path, out: Path, wp_opts: list[str], case: tu
                 "error": f"the text to break ({old!r}) is not in {source}"}
     broken = out / f"broken-{what}.c"
     broken.write_text(text.replace(old, new))
-    cmd = [frama_c, str(broken), "-wp-model", "Typed+real", *wp_opts, "-wp-cache", "none"]
+    # the copy lives in out: its includes (pg_real_common.h) are found beside the source
+    cmd = [frama_c, str(broken), f"-cpp-extra-args=-I{source.parent}", "-wp-model", "Typed+real",
+           *wp_opts, "-wp-cache", "none"]
     if not prefix.startswith("lemma_"):
         # a lemma function: its own goals are the ones to check (its callees' contracts are
         # assumed either way), which keeps each copy's run to seconds

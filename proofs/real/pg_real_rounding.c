@@ -32,19 +32,26 @@
  *   window_skip_rounded   scan_window's box test and the seed's: every sample of a skipped
  *                         keypoint is >= the quota away, and its rounded psi (the sum of 65
  *                         rounded terms at most) is < the psi the quota was computed for.
+ *   ssm_reach_rounded     a keypoint of the shared SSM constants at computed distance
+ *                         >= ssm_reach's computed value has a computed gamma_ssm (through
+ *                         pg_ssm_speed_limit's rounded root) <= the best it was computed for;
+ *   ssm_limit_monotone_rounded
+ *                         pg_ssm_speed_limit's computed limit is monotone in the distance, so
+ *                         the gamma at the smallest distance is the largest.
  * Together with pg_real_skips.c (the same tests on exact reals) this is the rounding half of
- * "each law's aggregate is at least its value on every pair" for the orb, the distance laws and
- * the window. NOT proved: ssm_reach in doubles (the SSM limit's square root and quotients), the
- * scan's bookkeeping that chains these per-pair facts into the extremes (WP proves on the float
- * model only what pg_step.c's contracts state), and the link between the hypotheses and the
- * source, which is by reading. The window's quotient needs a weight sum far from underflow:
+ * "each law's aggregate is at least its value on every pair" for the orb, the distance laws, the
+ * window and the SSM. NOT proved: the scan's bookkeeping that chains these per-pair facts into
+ * the extremes (WP proves on the float model only what pg_step.c's contracts state), and the
+ * link between the hypotheses and the source, which is by reading (model_sources.py fails when
+ * the code read changes). The window's quotient needs a weight sum far from underflow:
  * alpha_sum_floor derives fl(sum) > 1e-90 from the validator's weight of at least PG_ALPHA_MIN.
  * The same run checks that broken copies are NOT proved (proofs/real/check_broken.py). */
+
+#include "pg_real_common.h"
 
 /*@ // u = 2^-53, binary64's unit roundoff, and the double (1.0 + PG_SLACK), exactly
     logic real r_u = 1.1102230246251565404236316680908203125e-16;
     logic real r_c = 1.0000009999999999177333620536956004798412322998046875;
-    logic real r_clamp(real x, real lo, real hi) = x < lo ? lo : (x > hi ? hi : x);
     // rel: r is x rounded, with relative error at most u
     predicate r_rnd(real r, real x) =
       (x >= 0.0 ==> x - r_u * x <= r <= x + r_u * x) &&
@@ -171,7 +178,8 @@ static void maybe_closer_rounded(double t, double m, double n2, double R, double
  *                                                 threshold maybe_closer then tests against)
  *   w = base * (1.0 + PG_SLACK)                   W = fl(B r_c)
  *   t.far2 = w * w                                W2 = fl(W W)          (when B >= PG_TINY)
- *   t.far2 = 1.0e9 if 0 < base < PG_TINY          W2 = 1e9 (the squares would leave the range)
+ *   t.far2 = 1.0e9 if base < PG_TINY              W2 = 1e9 (the squares would leave the range;
+ *                                                 for B <= 0 the lemma needs no W2 at all)
  *   the pair is skipped when n2 > far2 (and it has no SSM constants of its own)
  * for a keypoint of margin m <= margin_max = mm. */
 /*@ requires ranges: 0.0 <= m <= mm <= 1.0e3 && -1.0e9 <= t <= 1.0e9 && 0.0 <= n2 <= 1.3e5;
@@ -222,7 +230,6 @@ static void far_rounded(double t, double m, double mm, double n2, double B, doub
 
 /*@ logic real r_eta = 1.0e-323;
     logic real r_c2 = 1.0000020000000000575113290324225090444087982177734375;
-    logic real r_min(real a, real b) = a < b ? a : b;
     // rel with the absolute term, for a product, quotient or square root
     predicate r_rnd_abs(real r, real x) =
       (x >= 0.0 ==> x - r_u * x - r_eta <= r <= x + r_u * x + r_eta) &&
@@ -912,12 +919,6 @@ static void window_sums(const double alpha[], const double t[], const double p[]
     out[0] = a;
 }
 
-/*@ requires a > 0.0;
-    assigns \nothing;
-    ensures (v / a) * a == v;
- */
-static void quot_mul(double v, double a) {}
-
 /*@ requires x >= 0.0 && k1 <= k2;
     assigns \nothing;
     ensures x * k1 <= x * k2;
@@ -1041,4 +1042,259 @@ static void window_skip_rounded(const double alpha[], const double t[], const do
     window_samples(alpha, t, n2s, ss, Ss, Ds, ds, n, m, q, c3, R, g2, gc, RR);
     window_sums(alpha, t, p, sq, n, q, out);
     window_final(out[0], sq[n], b, c2, qn, qn / b, q, p[n], n, u);
+}
+
+/* ---- the SSM: ssm_reach and pg_ssm_speed_limit ----------------------------------------------- *
+ * ssm_reach (pg_step.c) is the distance beyond which no keypoint of the shared SSM constants can
+ * raise gamma_ssm above best; pg_real_skips.c proves it on exact reals. Here on the kernel's
+ * doubles: the speed V it is computed for carries E = 1e-9 (a b + a + 701), which absorbs the
+ * cancellation in pg_ssm_speed_limit's fl(sqrt(X)) - b (a few roundings of a b + V), and every
+ * product and quotient may round below the normal range (r_rnd_abs). */
+
+/*@ requires y > 0.0 && x1 <= x2;
+    assigns \nothing;
+    ensures x1 / y <= x2 / y;
+ */
+static void quot_mono(double x1, double y, double x2)
+{
+    quot_mul(x1, y);
+    quot_mul(x2, y);
+}
+
+/*@ requires y > 0.0 && q * y == x;
+    assigns \nothing;
+    ensures x / y == q;
+ */
+static void quot_as(double x, double y, double q)
+{
+    quot_mul(x, y);
+    /*@ assert e: (x / y) * y == q * y; */
+}
+
+/*@ requires y > 0.0 && x >= k * y;
+    assigns \nothing;
+    ensures x / y >= k;
+ */
+static void quot_ge(double x, double y, double k)
+{
+    quot_mul(x, y);
+    /*@ assert e: (x / y) * y >= k * y; */
+}
+
+/* V = fl(fl(fl(speed om) c) + fl(k9 fl(fl(ab + a) + 701))): at least the needed speed with its
+ * slack 1e-6, plus 0.97e-9 (a b + a + 701), whatever rounds below the normal range */
+/*@ requires ranges: 0.0 < speed <= 200.0 && 0.0 <= best <= 1.0 && 1.0e-3 <= a <= 1.0e3 &&
+                     0.0 <= b <= 1.1e4 && 0.99e-9 <= k9 <= 1.01e-9;
+    requires om_rnd: r_rnd(om, 1.0 - best);
+    requires p1_rnd: r_rnd_abs(p1, speed * om) && p1 >= 0.0;
+    requires p2_rnd: r_rnd_abs(p2, p1 * r_c) && p2 >= 0.0;
+    requires ab_rnd: r_rnd_abs(ab, a * b) && ab >= 0.0;
+    requires s_rnd: r_rnd(s1, ab + a) && r_rnd(s2, s1 + 701.0);
+    requires e_rnd: r_rnd_abs(e, k9 * s2) && r_rnd(v, p2 + e);
+    requires unit: u == r_u;
+    assigns \nothing;
+    ensures lower: v >= speed * (1.0 - best) * (1.0 + 0.999e-6) + 0.97e-9 * (a * b + a + 701.0);
+    ensures upper: v <= 250.0 + 1.1e-9 * (a * b);
+ */
+static void ssm_speed_rounded(double speed, double best, double om, double p1, double p2,
+                              double a, double b, double ab, double s1, double s2, double k9,
+                              double e, double v, double u)
+{
+    /*@ assert om_lo: om >= (1.0 - best) * (1.0 - r_u) && om <= (1.0 - best) * (1.0 + r_u); */
+    mul_le(speed, (1.0 - best) * (1.0 - u), speed, om);
+    /*@ assert p1_lo: p1 >= speed * (1.0 - best) * (1.0 - r_u) * (1.0 - r_u) - r_eta; */
+    /*@ assert v0_pos: speed * (1.0 - best) >= 0.0; */
+    /*@ assert p1_lo2: p1 >= (speed * (1.0 - best)) * ((1.0 - r_u) * (1.0 - r_u)) - r_eta; */
+    /*@ assert p1c: p1 * r_c >= ((speed * (1.0 - best)) * ((1.0 - r_u) * (1.0 - r_u)) - r_eta) * r_c; */
+    /*@ assert p2_lo0: p2 >= (p1 * r_c) * (1.0 - r_u) - r_eta; */
+    /*@ assert p2_lo1: p2 >= (speed * (1.0 - best)) * (((1.0 - r_u) * (1.0 - r_u)) * r_c * (1.0 - r_u)) - 3.0 * r_eta; */
+    /*@ assert k: ((1.0 - r_u) * (1.0 - r_u)) * r_c * (1.0 - r_u) >= 1.0 + 0.9995e-6; */
+    mul_mono(speed * (1.0 - best), 1.0 + 0.9995e-6, ((1.0 - u) * (1.0 - u)) * (1.0 + 1.0e-6 - 8.3e-17) * (1.0 - u));
+    /*@ assert p2_lo: p2 >= speed * (1.0 - best) * (1.0 + 0.9995e-6) - 3.0 * r_eta; */
+    /*@ assert ab_lo: ab >= a * b * (1.0 - r_u) - r_eta; */
+    /*@ assert s2_lo: s2 >= (a * b + a + 701.0) * (1.0 - 3.0 * r_u) - r_eta; */
+    /*@ assert e_lo: e >= 0.98e-9 * (a * b + a + 701.0); */
+    mul_le(speed, 1.0 - best, 200.0, 1.0);
+    /*@ assert p2_up: p2 <= 201.0; */
+    /*@ assert e_up: e <= 1.02e-9 * (a * b + a + 701.0) + r_eta; */
+}
+
+/* ssm_reach's value R = fl(fl(fl(fl(V V) / (2a)) + fl(b V)) + c) (1 + PG_SLACK)) against the
+ * protective separation S_p(V) = a w^2 / 2 + a b w + c of V = a w: R >= S_p(V) (1 + 0.999e-6) */
+/*@ requires ranges: 1.0e-3 <= a <= 1.0e3 && 0.0 <= b <= 1.1e4 && 0.0 <= c <= 200.0 &&
+                     6.0e-7 <= v <= 300.0;
+    requires w_def: w * a == v;
+    requires vv_rnd: r_rnd_abs(vv, v * v) && vv >= 0.0;
+    requires q1_rnd: r_rnd_abs(q1, vv / (2.0 * a)) && q1 >= 0.0;
+    requires bv_rnd: r_rnd_abs(bv, b * v) && bv >= 0.0;
+    requires t_rnd: r_rnd(t1, q1 + bv) && r_rnd(t2, t1 + c);
+    requires r_rnd: r_rnd_abs(r, t2 * r_c);
+    requires units: u == r_u && eta == r_eta;
+    assigns \nothing;
+    ensures reach: r >= (a * w * w / 2.0 + a * b * w + c) * (1.0 + 0.999e-6);
+ */
+static void ssm_reach_value(double a, double b, double c, double v, double w, double vv,
+                            double q1, double bv, double t1, double t2, double r, double u,
+                            double eta)
+{
+    /*@ assert w_pos: w >= 6.0e-10; */
+    quot_as(v * v, 2.0 * a, a * w * w / 2.0);
+    /*@ assert half: (v * v) / (2.0 * a) == a * w * w / 2.0; */
+    /*@ assert vv_lo: vv >= v * v * (1.0 - r_u) - r_eta; */
+    /*@ assert vv_w: vv >= ((a * w * w / 2.0) * (1.0 - r_u) - 500.0 * r_eta) * (2.0 * a); */
+    quot_ge(vv, 2.0 * a, (a * w * w / 2.0) * (1.0 - u) - 500.0 * eta);
+    /*@ assert q1_lo: q1 >= (a * w * w / 2.0) * (1.0 - 2.0 * r_u) - 1.0e3 * r_eta; */
+    /*@ assert bv_lo: bv >= a * b * w * (1.0 - r_u) - r_eta; */
+    /*@ assert t2_lo: t2 >= (a * w * w / 2.0 + a * b * w + c) * (1.0 - 4.0 * r_u) - 1.1e3 * r_eta; */
+    /*@ assert sp_lo: a * w * w / 2.0 >= 1.8e-22; */
+    /*@ assert r_lo: r >= t2 * r_c * (1.0 - r_u) - r_eta; */
+}
+
+/* pg_ssm_speed_limit at a distance d >= S_p(V) (1 + 0.999e-6), V = a w: the computed limit is at
+ * least V less a few roundings of a b + V (the cancellation in fl(sqrt(X)) - b), which the
+ * kernel's E = 1e-9 (a b + a + 701) in V absorbs */
+/*@ requires ranges: 1.0e-3 <= a <= 1.0e3 && 0.0 <= b <= 1.1e4 && 0.0 <= c <= 200.0 &&
+                     v >= 0.97e-9 * (a * b + a + 701.0) && v <= 300.0;
+    requires w_def: w * a == v;
+    requires far: d >= (a * w * w / 2.0 + a * b * w + c) * (1.0 + 0.999e-6);
+    requires sl_rnd: r_rnd(sl, d - c);
+    requires bb_rnd: r_rnd_abs(bb, b * b) && bb >= 0.0;
+    requires qa_rnd: r_rnd_abs(qa, (2.0 * sl) / a);
+    requires x_rnd: r_rnd(x2, bb + qa) && x >= 0.0 && x * x == x2;
+    requires rt_rnd: r_rnd_abs(rt, x) && r_rnd(rb, rt - b) && r_rnd_abs(lv, a * rb);
+    requires units: u == r_u;
+    assigns \nothing;
+    ensures branch: sl > 0.0;
+    ensures limit: lv >= v * (1.0 - 5.0 * r_u) - 3.0 * r_u * (a * b) - 1.1e3 * r_eta;
+ */
+static void ssm_limit_rounded(double a, double b, double c, double v, double w, double d,
+                              double sl, double bb, double qa, double x2, double x, double rt,
+                              double rb, double lv, double u)
+{
+    /*@ assert w_lo: a * (w - 0.97e-9 * b - 0.97e-9) >= 0.97e-9 * 701.0; */
+    /*@ assert w_lo2: w >= 0.97e-9 * b + 0.97e-9 && w > 6.0e-10 && w <= 3.0e5; */
+    /*@ assert dc: d - c >= a * (w * w / 2.0 + b * w + 0.999e-6 * (w * w / 2.0)); */
+    /*@ assert sl_lo: sl >= a * (w * w / 2.0 + b * w + 0.999e-6 * (w * w / 2.0)) * (1.0 - r_u) && sl > 0.0; */
+    quot_ge(2.0 * sl, a, 2.0 * (w * w / 2.0 + b * w + 0.999e-6 * (w * w / 2.0)) * (1.0 - u));
+    /*@ assert qa_lo: qa >= 2.0 * (w * w / 2.0 + b * w + 0.999e-6 * (w * w / 2.0)) * ((1.0 - r_u) * (1.0 - r_u)) - r_eta; */
+    /*@ assert x2_lo0: x2 >= (b * b + 2.0 * (w * w / 2.0 + b * w + 0.999e-6 * (w * w / 2.0))) * ((1.0 - r_u) * (1.0 - r_u) * (1.0 - r_u)) - 2.0 * r_eta; */
+    /*@ assert ident: b * b + 2.0 * (w * w / 2.0 + b * w + 0.999e-6 * (w * w / 2.0)) == (b + w) * (b + w) + 0.999e-6 * (w * w); */
+    /*@ assert x2_lo: x2 >= ((b + w) * (b + w)) * ((1.0 - r_u) * (1.0 - r_u) * (1.0 - r_u)); */
+    /*@ assert k: (1.0 - 2.0 * r_u) * (1.0 - 2.0 * r_u) <= (1.0 - r_u) * (1.0 - r_u) * (1.0 - r_u); */
+    /*@ assert y2: ((b + w) * (1.0 - 2.0 * r_u)) * ((b + w) * (1.0 - 2.0 * r_u)) <= x * x; */
+    sq_le((b + w) * (1.0 - 2.0 * u), x);
+    /*@ assert rt_lo: rt >= (b + w) * (1.0 - 3.0 * r_u) - r_eta; */
+    /*@ assert d_lo: rt - b >= w * (1.0 - 3.0 * r_u) - 3.0 * r_u * b - r_eta && rt - b > 0.0; */
+    /*@ assert rb_lo: rb >= (w * (1.0 - 3.0 * r_u) - 3.0 * r_u * b - r_eta) * (1.0 - r_u); */
+    mul_le(a, (w * (1.0 - 3.0 * u) - 3.0 * u * b - 1.0e-323) * (1.0 - u), a, rb);
+    /*@ assert lv_lo: lv >= (a * w * (1.0 - 3.0 * r_u) - 3.0 * r_u * (a * b) - a * r_eta) * ((1.0 - r_u) * (1.0 - r_u)) - r_eta; */
+}
+
+/* The SSM gamma of a limit lv >= speed (1 - best) (1 + 0.998e-6) + 6e-7: the share
+ * g = clamp(fl(1 - fl(lv / speed)), 0, 1) is at most best. A quotient that overflows is +inf,
+ * whose gamma is 0; rounding is monotone and leaves the double best alone (mono). */
+/*@ requires ranges: 0.0 < speed <= 200.0 && 0.0 <= best <= 1.0;
+    requires limit: l >= speed * (1.0 - best) * (1.0 + 0.998e-6) + 6.0e-7;
+    requires q_rnd: r_rnd_abs(q, l / speed);
+    requires g_mono: 1.0 - q <= best ==> g1 <= best;
+    assigns \nothing;
+    ensures gamma: r_clamp(g1, 0.0, 1.0) <= best;
+ */
+static void ssm_gamma_rounded(double speed, double best, double l, double q, double g1)
+{
+    quot_ge(l, speed, (1.0 - best) * (1.0 + 0.998e-6) + 3.0e-9);
+    /*@ assert q_lo: q >= ((1.0 - best) * (1.0 + 0.998e-6) + 3.0e-9) * (1.0 - r_u) - r_eta; */
+    /*@ assert q_ge: q >= 1.0 - best; */
+}
+
+/* The lemma: a keypoint of the shared SSM constants whose computed surface distance d is at
+ * least ssm_reach's computed R has a computed gamma_ssm of at most best. The doubles:
+ *   ssm_terms(cfg)                      a, b = fl(T_r + fl(v_h / a)), c (the same doubles
+ *                                       pg_ssm_speed_limit computes for cfg->ssm_human_speed)
+ *   1.0 - best                          om = fl(1 - best)
+ *   (speed * om) * (1.0 + PG_SLACK)     p1 = fl(speed om), p2 = fl(p1 r_c)
+ *   1.0e-9 * ((a * b) + a + 701.0)      ab = fl(a b), s1 = fl(ab + a), s2 = fl(s1 + 701),
+ *                                       e = fl(k9 s2), k9 the double 1e-9 (taken as any
+ *                                       value in [0.99e-9, 1.01e-9])
+ *   v = p2 + e                          v = fl(p2 + e)
+ *   (((v * v) / (2 a)) + (b * v) + c) * (1.0 + PG_SLACK)
+ *                                       vv = fl(v v), q1 = fl(vv / 2a), bv = fl(b v),
+ *                                       t1 = fl(q1 + bv), t2 = fl(t1 + c), R = fl(t2 r_c)
+ *   pg_ssm_speed_limit(cfg, d, v_h)     sl = fl(d - c); for sl > 0: bb = fl(b b),
+ *                                       qa = fl(fl(2 sl) / a) (2 sl exact), x2 = fl(bb + qa),
+ *                                       rt = fl(sqrt(x2)), rb = fl(rt - b), lv = fl(a rb),
+ *                                       the limit max(lv, 0)
+ *   pg_clamp(1.0 - (limit / speed), 0, 1)  q = fl(lim / speed), g1 = fl(1 - q)
+ * Inputs as checked: a in [1e-3, 1e3], T_r, v_h in [0, 10] (so b <= 1.1e4), c <= 200, a robot
+ * speed in (0, 200] (|v_i| <= 100), best in [0, 1]. */
+/*@ requires ranges: 0.0 < speed <= 200.0 && 0.0 <= best <= 1.0 && 1.0e-3 <= a <= 1.0e3 &&
+                     0.0 <= b <= 1.1e4 && 0.0 <= c <= 200.0 && 0.99e-9 <= k9 <= 1.01e-9;
+    requires v_rnd: r_rnd(om, 1.0 - best) && r_rnd_abs(p1, speed * om) && p1 >= 0.0 &&
+                    r_rnd_abs(p2, p1 * r_c) && p2 >= 0.0 && r_rnd_abs(ab, a * b) && ab >= 0.0 &&
+                    r_rnd(s1, ab + a) && r_rnd(s2, s1 + 701.0) && r_rnd_abs(e, k9 * s2) &&
+                    r_rnd(v, p2 + e);
+    requires r_rnd: r_rnd_abs(vv, v * v) && vv >= 0.0 && r_rnd_abs(q1, vv / (2.0 * a)) &&
+                    q1 >= 0.0 && r_rnd_abs(bv, b * v) && bv >= 0.0 && r_rnd(t1, q1 + bv) &&
+                    r_rnd(t2, t1 + c) && r_rnd_abs(R, t2 * r_c);
+    requires beyond: d >= R;
+    requires l_rnd: r_rnd(sl, d - c) && r_rnd_abs(bb, b * b) && bb >= 0.0 &&
+                    r_rnd_abs(qa, (2.0 * sl) / a) && r_rnd(x2, bb + qa) && x >= 0.0 &&
+                    x * x == x2 && r_rnd_abs(rt, x) && r_rnd(rb, rt - b) && r_rnd_abs(lv, a * rb);
+    requires lim_def: lim == (sl > 0.0 ? (lv > 0.0 ? lv : 0.0) : 0.0);
+    requires g_rnd: r_rnd_abs(q, lim / speed) && (1.0 - q <= best ==> g1 <= best);
+    requires units: u == r_u && eta == r_eta;
+    assigns \nothing;
+    ensures gamma: r_clamp(g1, 0.0, 1.0) <= best;
+ */
+static void ssm_reach_rounded(double speed, double best, double a, double b, double c,
+                              double k9, double om, double p1, double p2, double ab, double s1,
+                              double s2, double e, double v, double vv, double q1, double bv,
+                              double t1, double t2, double R, double d, double sl, double bb,
+                              double qa, double x2, double x, double rt, double rb, double lv,
+                              double lim, double q, double g1, double u, double eta)
+{
+    ssm_speed_rounded(speed, best, om, p1, p2, a, b, ab, s1, s2, k9, e, v, u);
+    /*@ assert v_up: v <= 300.0; */
+    quot_mul(v, a);
+    ssm_reach_value(a, b, c, v, v / a, vv, q1, bv, t1, t2, R, u, eta);
+    ssm_limit_rounded(a, b, c, v, v / a, d, sl, bb, qa, x2, x, rt, rb, lv, u);
+    /*@ assert lim_lo: lim >= v * (1.0 - 5.0 * r_u) - 3.0 * r_u * (a * b) - 1.1e3 * r_eta; */
+    /*@ assert lim_need: lim >= speed * (1.0 - best) * (1.0 + 0.998e-6) + 6.0e-7; */
+    ssm_gamma_rounded(speed, best, lim, q, g1);
+}
+
+/* pg_ssm_speed_limit's computed limit, and the gamma of it, are monotone in the distance: for
+ * doubles d1 <= d2 (the doubles of each evaluation as in ssm_reach_rounded, bb shared) the
+ * limit at d1 is at most the one at d2, and its gamma at least as large. Each rounding is
+ * monotone (mono: x <= y gives fl(x) <= fl(y), each instance written out). */
+/*@ requires ranges: 1.0e-3 <= a <= 1.0e3 && 0.0 <= b && speed > 0.0 && d1 <= d2;
+    requires sl_mono: d1 - c <= d2 - c ==> sl1 <= sl2;
+    requires qa_mono: (2.0 * sl1) / a <= (2.0 * sl2) / a ==> qa1 <= qa2;
+    requires x2_mono: bb + qa1 <= bb + qa2 ==> x21 <= x22;
+    requires roots: x1 >= 0.0 && x1 * x1 == x21 && x2 >= 0.0 && x2 * x2 == x22;
+    requires rt_mono: x1 <= x2 ==> rt1 <= rt2;
+    requires rb_mono: rt1 - b <= rt2 - b ==> rb1 <= rb2;
+    requires lv_mono: a * rb1 <= a * rb2 ==> lv1 <= lv2;
+    requires lim_def: lim1 == (sl1 > 0.0 ? (lv1 > 0.0 ? lv1 : 0.0) : 0.0) &&
+                      lim2 == (sl2 > 0.0 ? (lv2 > 0.0 ? lv2 : 0.0) : 0.0);
+    requires q_mono: lim1 / speed <= lim2 / speed ==> q1 <= q2;
+    requires g_mono: 1.0 - q2 <= 1.0 - q1 ==> g2 <= g1;
+    assigns \nothing;
+    ensures limit: lim1 <= lim2;
+    ensures gamma: r_clamp(g2, 0.0, 1.0) <= r_clamp(g1, 0.0, 1.0);
+ */
+static void ssm_limit_monotone_rounded(double a, double b, double c, double bb, double speed,
+                                       double d1, double sl1, double qa1, double x21, double x1,
+                                       double rt1, double rb1, double lv1, double lim1,
+                                       double q1, double g1, double d2, double sl2, double qa2,
+                                       double x22, double x2, double rt2, double rb2, double lv2,
+                                       double lim2, double q2, double g2)
+{
+    quot_mono(2.0 * sl1, a, 2.0 * sl2);
+    if (sl1 > 0.0) {
+        /*@ assert x2s: x21 <= x22; */
+        sq_le(x1, x2);
+        /*@ assert lv: lv1 <= lv2; */
+    }
+    quot_mono(lim1, speed, lim2);
 }

@@ -44,13 +44,13 @@
  * in the parts stated in pg_step.c's contracts. The same run checks that broken copies of the
  * tests are NOT proved (proofs/real/check_broken.py). */
 
+#include "pg_real_common.h"
+
 /* pg_orb_ratio on reals: norm_p = clamp(|p|, 0, 1e3), approach = clamp(dot / norm_p, -1e3, 1e3),
  * contact (n2 <= 0 or norm_p < 1e-6) -> 1e9 if moving else 0; receding -> clamp(approach /
  * norm_p, -1e10, 0); d = norm_p - m < 1e-6 -> 1e9; else min(approach / d, 1e9). r_norm: np is
  * |p|, at most 1e3 (checked positions are within 200 sqrt(3) m of each other). */
-/*@ logic real r_clamp(real x, real lo, real hi) = x < lo ? lo : (x > hi ? hi : x);
-    logic real r_min(real a, real b) = a < b ? a : b;
-    logic real r_approach(real np, real dot) = r_clamp(dot / r_clamp(np, 0.0, 1.0e3), -1.0e3, 1.0e3);
+/*@ logic real r_approach(real np, real dot) = r_clamp(dot / r_clamp(np, 0.0, 1.0e3), -1.0e3, 1.0e3);
     logic real r_orb_ratio(real n2, real np, real dot, real m, real vv) =
       (n2 <= 0.0 || r_clamp(np, 0.0, 1.0e3) < 1.0e-6) ? (vv > 0.0 ? 1.0e9 : 0.0) :
       (r_approach(np, dot) <= 0.0 ?
@@ -383,12 +383,6 @@ static void quot_nonneg(double x, double y) {}
     ensures x * x >= 0.0;
  */
 static void sq_nonneg(double x) {}
-
-/*@ requires a > 0.0;
-    assigns \nothing;
-    ensures (v / a) * a == v;
- */
-static void quot_mul(double v, double a) {}
 
 /*@ requires a > 0.0 && x * a == y * a;
     assigns \nothing;
