@@ -26,7 +26,7 @@
 #define PG_ORB_RATIO_MAX 1.0e9    /* [1/s] orb ratio assigned to a contact */
 #define PG_KAPPA_MIN 1.0e-3       /* [s] smallest kappa: 0.5 / PG_KAPPA_MIN = 500 is below
                                    * PG_ORB_RATIO_MAX, so a contact is inside the inner sphere */
-#define PG_ALPHA_MIN 1.0e-6      /* the largest window weight is at least this: the window is
+#define PG_ALPHA_MIN 1.0e-6       /* the largest window weight is at least this: the window is
                                    * invariant to scaling the weights, and the scan's skip tests
                                    * need a weight sum far from underflow (>= 1e-90) */
 #define PG_ORB_FIXED_POINT_STEPS 64u /* bisection steps of the shaped orb (2^-64 < 1 ulp of 1) */
