@@ -1,11 +1,11 @@
 """The kernel code that the real-number proofs of proofs/real/ restate, and a fingerprint of it.
 
 pg_real_blends.c, pg_real_skips.c and pg_real_rounding.c restate kernel lines as definitions or
-hypotheses (a table next to each lemma); that they match is checked by reading. This check makes the reading stick: it keeps a
-SHA-256 of each modelled function and constant, comments and layout left out, in
-model_sources.json, and fails when one changes, naming it. Then re-read the tables of the proofs
-against the new code, mend them, re-run `make proofs-wp-real-blends proofs-wp-real-skips proofs-wp-real-rounding`, and
-record the new fingerprints with --update.
+hypotheses (a table next to each lemma); that they match is checked by reading. This check makes
+the reading stick: it keeps a SHA-256 of each modelled function and constant, comments and
+layout left out, in model_sources.json, and fails when one changes, naming it. Then re-read the
+tables of the proofs against the new code, mend them, re-run `make proofs-wp-real-blends
+proofs-wp-real-skips proofs-wp-real-rounding`, and record the new fingerprints with --update.
 
 Usage: model_sources.py --check     exit 1 and list what changed, or was not found
        model_sources.py --update    rewrite model_sources.json from the sources
@@ -57,7 +57,7 @@ def function_text(source: str, name: str) -> str | None:
                      re.M | re.S)
     if head is None:
         return None
-    depth, i = 0, head.end() - 1
+    depth = 0
     for i in range(head.end() - 1, len(source)):
         depth += {"{": 1, "}": -1}.get(source[i], 0)
         if depth == 0:
