@@ -13,6 +13,10 @@
 #   make proofs-wp-real-skips   the scan's skip tests sound on the real-number model (orb,
 #                     distance, SSM reach, far2, window box and seed); and broken copies not
 #                     proved -> proofs/results/wp_real_skips.json (not float evidence)
+#   make proofs-wp-real-scan    the scan's bookkeeping for the orb ratio on the real-number
+#                     model, from the skip lemmas of pg_real_skips.c: the extreme ratio is at
+#                     least every pair's; and broken copies not proved
+#                     -> proofs/results/wp_real_scan.json (not float evidence)
 #   make proofs-wp-real-rounding  the scan's skip tests (orb, distance, far2, window box and
 #                     seed, SSM reach) on IEEE doubles, each operation's rounding stated as a
 #                     hypothesis (real-number model, rounding modelled); and broken copies not proved
@@ -76,10 +80,10 @@ export PG_EVA_JOBS
 # Both are gated: Eva (0 alarms, 2.5 to 5 min on one core) and WP replayed from the committed
 # cache (about 15 min in two sessions): every goal of every function of PG_WP_SOURCES proved.
 PROOF_TARGETS += proofs-eva proofs-wp proofs-wp-real-blends proofs-wp-real-skips \
-  proofs-wp-real-rounding
+  proofs-wp-real-scan proofs-wp-real-rounding
 
 .PHONY: proofs-eva proofs-wp proofs-wp-real proofs-wp-real-blends proofs-wp-real-skips \
-  proofs-wp-real-rounding proofs-frama-clean
+  proofs-wp-real-scan proofs-wp-real-rounding proofs-frama-clean
 
 proofs-eva:
 	@mkdir -p $(PG_FC_BUILD) proofs/results
@@ -104,15 +108,20 @@ proofs-wp-real:
 # the kernel code they restate must be unchanged since its tables were last read
 # (model_sources.py: fingerprints in proofs/real/model_sources.json)
 PG_WP_REAL_OPTS := -wp -wp-prover $(PG_WP_PROVERS) -wp-timeout 10 -wp-par $(PG_WP_PAR)
+PG_WP_REAL_CACHE = -wp-cache $(PG_WP_CACHE) -wp-cache-dir $(PG_WP_CACHE_DIR)
 PG_WP_REAL_NOTE_rounding := every operation's IEEE-754 binary64 rounding stated as a hypothesis \
   (rel, mono; proofs/real/pg_real_rounding.c)
-proofs-wp-real-blends proofs-wp-real-skips proofs-wp-real-rounding: proofs-wp-real-%:
+# pg_real_scan.c includes pg_real_skips.c, whose lemma functions proofs-wp-real-skips proves: WP
+# proves only the functions pg_real_scan.c defines
+PG_WP_REAL_FCT_scan = -wp-fct $(shell grep -oE '^static [A-Za-z]+ [a-z_0-9]+' \
+  proofs/real/pg_real_scan.c | cut -d' ' -f3 | paste -sd, -)
+proofs-wp-real-blends proofs-wp-real-skips proofs-wp-real-scan proofs-wp-real-rounding: proofs-wp-real-%:
 	@mkdir -p $(PG_FC_BUILD)/real-$* proofs/results $(PG_WP_CACHE_DIR)
 	@$(PY) proofs/real/model_sources.py --check
 	@$(PY) proofs/wp/run_wp.py --frama-c $(FRAMAC) --out $(PG_FC_BUILD)/real-$* --model 'Typed+real' \
 	  --result proofs/results/wp_real_$*.json --cpp '' --sources proofs/real/pg_real_$*.c \
 	  --jobs 1 --standalone --model-note "$(PG_WP_REAL_NOTE_$*)" \
-	  --wp-opts '$(PG_WP_REAL_OPTS) -wp-cache $(PG_WP_CACHE) -wp-cache-dir $(PG_WP_CACHE_DIR)'
+	  --wp-opts '$(PG_WP_REAL_OPTS) $(PG_WP_REAL_FCT_$*) $(PG_WP_REAL_CACHE)'
 	@$(PY) proofs/real/check_broken.py --frama-c $(FRAMAC) --source proofs/real/pg_real_$*.c \
 	  --out $(PG_FC_BUILD)/real-$* --result proofs/results/wp_real_$*.json --wp-opts '$(PG_WP_REAL_OPTS)'
 

@@ -1,21 +1,23 @@
 """Checks that WP does NOT prove a real-number proof of proofs/real/ once it is broken on purpose,
-and records the outcome in the result file of make proofs-wp-real-blends / -skips / -rounding.
+and records the outcome in the result file of make proofs-wp-real-blends / -skips / -scan /
+-rounding.
 
-A contradiction among the trusted axioms (PgCos, PgQuot) would make everything provable, the
-broken copies included; so would a statement that holds whatever the law or the test. Each case
-replaces a piece of the file (the blend rising as 1 - cos becomes 1 + cos, falling; the ramp's
-argument loses its offset; the orb's first skip test loses the factor 2 of |p| (|p| - m) >=
-(n2 - m^2) / 2; maybe_closer forgets the margin; ssm_reach aims below the speed it must
-allow; in the rounded model a slack factor taken as 1 (maybe_closer's, orb_reach's, the window
-box's), the orb tests' factor 2 or sqrt(3) weakened, the rounded distance not keeping the order of
-its exact value, far2's margin not the largest, far2 squared below PG_TINY, the weights' floor
-as any positive weight, psi's rounded sum without the growth of its error, ssm_reach's speed
-without its allowance E, a keypoint a little inside ssm_reach, the SSM gamma's or root's rounding
-not monotone) and runs WP on the copy (on the falsified lemma function alone where it is one),
-without the
-cache: the goals of the lemma or function the change falsifies first must not all be proved
-(WP assumes every earlier lemma and every callee's contract, proved or not, so a later goal
-may still be proved from the broken one). The result file's "ok" becomes false otherwise.
+A contradiction among the trusted axioms (PgCos, PgQuot) would make everything provable, the broken
+copies included; so would a statement that holds whatever the law or the test. Each case replaces a
+piece of the file (the blend rising as 1 - cos becomes 1 + cos, falling; the ramp's argument loses
+its offset; the orb's first skip test loses the factor 2 of |p| (|p| - m) >= (n2 - m^2) / 2;
+maybe_closer forgets the margin; ssm_reach aims below the speed it must allow; in the rounded model
+a slack factor taken as 1 (maybe_closer's, orb_reach's, the window box's), the orb tests' factor 2
+or sqrt(3) weakened, the rounded distance not keeping the order of its exact value, far2's margin
+not the largest, far2 squared below PG_TINY, the weights' floor as any positive weight, psi's
+rounded sum without the growth of its error, ssm_reach's speed without its allowance E, a keypoint a
+little inside ssm_reach, the SSM gamma's or root's rounding not monotone; in the scan's bookkeeping
+pair_detail's test at reach alone, the at-rest reach for a negative best, far2 without the margin,
+an evaluated pair not entering the best, a robot point's scan restarting from the initial extreme)
+and runs WP on the copy (on the falsified lemma function alone where it is one), without the cache:
+the goals of the lemma or function the change falsifies first must not all be proved (WP assumes
+every earlier lemma and every callee's contract, proved or not, so a later goal may still be proved
+from the broken one). The result file's "ok" becomes false otherwise.
 
 Usage: check_broken.py --frama-c frama-c --source proofs/real/pg_real_blends.c --out build/frama
                        --result proofs/results/wp_real_blends.json --wp-opts '...'
@@ -55,6 +57,20 @@ CASES = {
         ("ssm_reach below the needed speed",
          "requires v == speed * (1.0 - best) * (1.0 + 1.0e-6) + e;",
          "requires v == speed * (1.0 - best) * (1.0 - 1.0e-1) + e;", "ssm_reach_sound_"),
+    ],
+    "pg_real_scan.c": [
+        ("pair_detail's test at reach alone (not max(reach, orb_reach))",
+         "(m_maybe_closer(r, k, mm, m_max(th.reach, th.orb_reach)) != 0)",
+         "(m_maybe_closer(r, k, mm, th.reach) != 0)", "m_pair_detail_"),
+        ("point_reach's at-rest reach 0 for a negative best",
+         "    if ((rest != 0) && (best >= 0.0)) {", "    if (rest != 0) {", "m_point_reach_"),
+        ("far2 without the largest margin", "base = m_max(t.reach, t.orb_reach) + mm;",
+         "base = m_max(t.reach, t.orb_reach);", "m_point_reach_"),
+        ("an evaluated pair entering only above best + 1", "if (u > b.ratio) {",
+         "if (u > b.ratio + 1.0) {", "m_pair_orb_"),
+        ("each robot point's scan restarting from the initial extreme",
+         "ex = m_scan_point(n_robot, r, n, mm, any_fast, ex);",
+         "ex = m_scan_point(n_robot, r, n, mm, any_fast, -2.0 * 1.0e9);", "scan_orb_all_"),
     ],
     "pg_real_rounding.c": [
         ("the slack's factor rounded away (1.0 + PG_SLACK as 1.0)",

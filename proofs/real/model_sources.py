@@ -1,11 +1,12 @@
 """The kernel code that the real-number proofs of proofs/real/ restate, and a fingerprint of it.
 
-pg_real_blends.c, pg_real_skips.c and pg_real_rounding.c restate kernel lines as definitions or
-hypotheses (a table next to each lemma); that they match is checked by reading. This check makes
-the reading stick: it keeps a SHA-256 of each modelled function and constant, comments and
-layout left out, in model_sources.json, and fails when one changes, naming it. Then re-read the
-tables of the proofs against the new code, mend them, re-run `make proofs-wp-real-blends
-proofs-wp-real-skips proofs-wp-real-rounding`, and record the new fingerprints with --update.
+pg_real_blends.c, pg_real_skips.c, pg_real_scan.c and pg_real_rounding.c restate kernel lines as
+definitions or hypotheses (a table next to each lemma, or the code restated); that they match is
+checked by reading. This check makes the reading stick: it keeps a SHA-256 of each modelled function
+and constant, comments and layout left out, in model_sources.json, and fails when one changes,
+naming it. Then re-read the tables of the proofs against the new code, mend them, re-run `make
+proofs-wp-real-blends proofs-wp-real-skips proofs-wp-real-scan proofs-wp-real-rounding`, and record
+the new fingerprints with --update.
 
 Usage: model_sources.py --check     exit 1 and list what changed, or was not found
        model_sources.py --update    rewrite model_sources.json from the sources
@@ -26,7 +27,8 @@ RECORD = Path(__file__).resolve().parent / "model_sources.json"
 # per source: the functions whose computed doubles the proofs restate
 FUNCTIONS = {
     "kernel/src/pg_step.c": ["pair_distance", "offset_dot", "point_speed", "point_at_rest",
-                             "maybe_closer", "orb_may_exceed", "point_reach", "ssm_terms",
+                             "maybe_closer", "orb_may_exceed", "point_reach", "pair_orb",
+                             "pair_detail", "ssm_terms",
                              "ssm_reach", "scan_point", "scan_window", "step_laws"],
     "kernel/src/pg_orb.c": ["pg_orb_ratio", "pg_orb_blend"],
     "kernel/src/pg_ssm.c": ["pg_ssm_speed_limit"],
