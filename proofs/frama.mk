@@ -13,9 +13,10 @@
 #   make proofs-wp-real-skips   the scan's skip tests sound on the real-number model (orb,
 #                     distance, SSM reach, far2, window box and seed); and broken copies not
 #                     proved -> proofs/results/wp_real_skips.json (not float evidence)
-#   make proofs-wp-real-scan    the scan's bookkeeping for the orb ratio on the real-number
-#                     model, from the skip lemmas of pg_real_skips.c: the extreme ratio is at
-#                     least every pair's; and broken copies not proved
+#   make proofs-wp-real-scan    the scan's bookkeeping on the real-number model, from the skip
+#                     lemmas of pg_real_skips.c: the extreme orb ratio, window psi and SSM gamma
+#                     are at least every pair's, the minimum distance at most every pair's, the
+#                     zone set if a pair is inside; and broken copies not proved
 #                     -> proofs/results/wp_real_scan.json (not float evidence)
 #   make proofs-wp-real-rounding  the scan's skip tests (orb, distance, far2, window box and
 #                     seed, SSM reach) on IEEE doubles, each operation's rounding stated as a
@@ -112,9 +113,10 @@ PG_WP_REAL_CACHE = -wp-cache $(PG_WP_CACHE) -wp-cache-dir $(PG_WP_CACHE_DIR)
 PG_WP_REAL_NOTE_rounding := every operation's IEEE-754 binary64 rounding stated as a hypothesis \
   (rel, mono; proofs/real/pg_real_rounding.c)
 # pg_real_scan.c includes pg_real_skips.c, whose lemma functions proofs-wp-real-skips proves: WP
-# proves only the functions pg_real_scan.c defines
-PG_WP_REAL_FCT_scan = -wp-fct $(shell grep -oE '^static [A-Za-z]+ [a-z_0-9]+' \
-  proofs/real/pg_real_scan.c | cut -d' ' -f3 | paste -sd, -)
+# proves only the functions pg_real_scan.c defines (m_sqrt, declared only, is trusted)
+PG_WP_REAL_FCT_scan = -wp-fct $(shell grep -E '^static [A-Za-z]+ [a-z_0-9]+' \
+  proofs/real/pg_real_scan.c | grep -vE ';$$' | cut -d' ' -f3 | sed -E 's/[^a-z_0-9].*//' \
+  | paste -sd, -)
 proofs-wp-real-blends proofs-wp-real-skips proofs-wp-real-scan proofs-wp-real-rounding: proofs-wp-real-%:
 	@mkdir -p $(PG_FC_BUILD)/real-$* proofs/results $(PG_WP_CACHE_DIR)
 	@$(PY) proofs/real/model_sources.py --check

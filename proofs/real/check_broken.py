@@ -13,11 +13,13 @@ not the largest, far2 squared below PG_TINY, the weights' floor as any positive 
 rounded sum without the growth of its error, ssm_reach's speed without its allowance E, a keypoint a
 little inside ssm_reach, the SSM gamma's or root's rounding not monotone; in the scan's bookkeeping
 pair_detail's test at reach alone, the at-rest reach for a negative best, far2 without the margin,
-an evaluated pair not entering the best, a robot point's scan restarting from the initial extreme)
-and runs WP on the copy (on the falsified lemma function alone where it is one), without the cache:
-the goals of the lemma or function the change falsifies first must not all be proved (WP assumes
-every earlier lemma and every callee's contract, proved or not, so a later goal may still be proved
-from the broken one). The result file's "ok" becomes false otherwise.
+an evaluated pair not entering the best, a robot point's scan restarting from the initial extreme,
+the window's box without its last sample, the seed's psi taken for another keypoint, the distance
+test at the orb's threshold, reach without the zone's radius, a point's gamma_ssm without the shared
+constants' limit) and runs WP on the copy (on the falsified lemma function alone where it is one),
+without the cache: the goals of the lemma or function the change falsifies first must not all be
+proved (WP assumes every earlier lemma and every callee's contract, proved or not, so a later goal
+may still be proved from the broken one). The result file's "ok" becomes false otherwise.
 
 Usage: check_broken.py --frama-c frama-c --source proofs/real/pg_real_blends.c --out build/frama
                        --result proofs/results/wp_real_blends.json --wp-opts '...'
@@ -71,6 +73,21 @@ CASES = {
         ("each robot point's scan restarting from the initial extreme",
          "ex = m_scan_point(n_robot, r, n, mm, any_fast, ex);",
          "ex = m_scan_point(n_robot, r, n, mm, any_fast, -2.0 * 1.0e9);", "scan_orb_all_"),
+        ("scan_window's box without the last sample", "for (i = 1; i < ns; ++i) {",
+         "for (i = 1; i < ns - 1; ++i) {", "m_scan_window_"),
+        ("the seed's psi taken for the keypoint after the seed", "if (h != seed) {",
+         "if (h != seed + 1) {", "m_scan_window_"),
+        ("the distance test at the orb's threshold orb_reach, not the distance's reach",
+         "(m_maybe_closer(r, k, mm, th.reach) != 0)) {\n        const double d = m_pair_distance(r, k);\n        if (d < s.min_distance) {",
+         "(m_maybe_closer(r, k, mm, th.orb_reach) != 0)) {\n        const double d = m_pair_distance(r, k);\n        if (d < s.min_distance) {",
+         "m_pair_detail_dist_"),
+        ("point_reach without the zone's radius while no pair is inside",
+         "    if (in_zone == 0) {\n        t.reach = m_max(t.reach, radius);",
+         "    if (in_zone == 2) {\n        t.reach = m_max(t.reach, radius);", "m_point_reach_dist_"),
+        ("a point's gamma_ssm from its own-constant keypoints alone",
+         "        if (ps.common != 0) {\n            limit = m_min(m_ssm_limit(ps.d_common, CV), limit);",
+         "        if (ps.common == 2) {\n            limit = m_min(m_ssm_limit(ps.d_common, CV), limit);",
+         "m_scan_point_ssm_"),
     ],
     "pg_real_rounding.c": [
         ("the slack's factor rounded away (1.0 + PG_SLACK as 1.0)",

@@ -29,7 +29,7 @@ FUNCTIONS = {
     "kernel/src/pg_step.c": ["pair_distance", "offset_dot", "point_speed", "point_at_rest",
                              "maybe_closer", "orb_may_exceed", "point_reach", "pair_orb",
                              "pair_detail", "ssm_terms",
-                             "ssm_reach", "scan_point", "scan_window", "step_laws"],
+                             "ssm_reach", "scan_point", "scan_window", "window_all", "step_laws"],
     "kernel/src/pg_orb.c": ["pg_orb_ratio", "pg_orb_blend"],
     "kernel/src/pg_ssm.c": ["pg_ssm_speed_limit"],
     "kernel/src/pg_window.c": ["surface_distance", "psi_term", "sample_term", "psi_block",
