@@ -41,8 +41,8 @@
  * Together with pg_real_skips.c (the same tests on exact reals) this is the rounding half of
  * "each law's aggregate is at least its value on every pair" for the orb, the distance laws, the
  * window and the SSM. NOT proved: the scan's bookkeeping that chains these per-pair facts into
- * the extremes (WP proves on the float model only what pg_step.c's contracts state), and the
- * link between the hypotheses and the source, which is by reading (model_sources.py fails when
+ * the extremes on doubles (pg_real_scan.c proves it on exact reals; WP proves on the float model
+ * only what pg_step.c's contracts state), and the link between the hypotheses and the source, which is by reading (model_sources.py fails when
  * the code read changes). The window's quotient needs a weight sum far from underflow:
  * alpha_sum_floor derives fl(sum) > 1e-90 from the validator's weight of at least PG_ALPHA_MIN.
  * The same run checks that broken copies are NOT proved (proofs/real/check_broken.py). */

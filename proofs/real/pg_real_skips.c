@@ -40,9 +40,9 @@
  *                      also why the scan keeps only the smallest such distance (d_common).
  * Not here: ssm_pair_reach (it only finds which pair to report for gamma_ssm); and the scan's
  * bookkeeping (every evaluated pair enters the extreme, the extremes only grow, a threshold
- * computed for an earlier extreme is only more conservative), which WP proves on doubles only
- * in the parts stated in pg_step.c's contracts. The same run checks that broken copies of the
- * tests are NOT proved (proofs/real/check_broken.py). */
+ * computed for an earlier extreme is only more conservative), which pg_real_scan.c proves on
+ * exact reals from these lemmas. The same run checks that broken copies of the tests are NOT
+ * proved (proofs/real/check_broken.py). */
 
 #include "pg_real_common.h"
 
