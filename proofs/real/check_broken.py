@@ -78,15 +78,20 @@ CASES = {
         ("the seed's psi taken for the keypoint after the seed", "if (h != seed) {",
          "if (h != seed + 1) {", "m_scan_window_"),
         ("the distance test at the orb's threshold orb_reach, not the distance's reach",
-         "(m_maybe_closer(r, k, mm, th.reach) != 0)) {\n        const double d = m_pair_distance(r, k);\n        if (d < s.min_distance) {",
-         "(m_maybe_closer(r, k, mm, th.orb_reach) != 0)) {\n        const double d = m_pair_distance(r, k);\n        if (d < s.min_distance) {",
+         "(m_maybe_closer(r, k, mm, th.reach) != 0)) {\n"
+         "        const double d = m_pair_distance(r, k);\n        if (d < s.min_distance) {",
+         "(m_maybe_closer(r, k, mm, th.orb_reach) != 0)) {\n"
+         "        const double d = m_pair_distance(r, k);\n        if (d < s.min_distance) {",
          "m_pair_detail_dist_"),
         ("point_reach without the zone's radius while no pair is inside",
          "    if (in_zone == 0) {\n        t.reach = m_max(t.reach, radius);",
-         "    if (in_zone == 2) {\n        t.reach = m_max(t.reach, radius);", "m_point_reach_dist_"),
+         "    if (in_zone == 2) {\n        t.reach = m_max(t.reach, radius);",
+         "m_point_reach_dist_"),
         ("a point's gamma_ssm from its own-constant keypoints alone",
-         "        if (ps.common != 0) {\n            limit = m_min(m_ssm_limit(ps.d_common, CV), limit);",
-         "        if (ps.common == 2) {\n            limit = m_min(m_ssm_limit(ps.d_common, CV), limit);",
+         "        if (ps.common != 0) {\n"
+         "            limit = m_min(m_ssm_limit(ps.d_common, CV), limit);",
+         "        if (ps.common == 2) {\n"
+         "            limit = m_min(m_ssm_limit(ps.d_common, CV), limit);",
          "m_scan_point_ssm_"),
     ],
     "pg_real_rounding.c": [
